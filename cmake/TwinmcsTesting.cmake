@@ -1,0 +1,13 @@
+# SPDX-License-Identifier: BSD-3-Clause
+# twinmcs_add_test(NAME SOURCES file... LIBS lib... [ARGS ...])
+# One Boost.Test executable per test file, registered with CTest and run from the source tree's root
+# so that tests can read scenarios/ and tests/data/.
+function(twinmcs_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;ARGS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_compile_options(${name} PRIVATE -Wall -Wextra)
+  target_compile_definitions(${name} PRIVATE BOOST_TEST_DYN_LINK)
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} Boost::unit_test_framework)
+  add_test(NAME ${name} COMMAND ${name} ${ARG_ARGS} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "TWINMCS_CLI=$<TARGET_FILE:twinmcs-cli>")
+endfunction()

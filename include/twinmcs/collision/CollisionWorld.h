@@ -1,0 +1,71 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+#include <twinmcs/collision/ConvexPiece.h>
+#include <twinmcs/collision/PairGeometry.h>
+#include <twinmcs/model/PairPose.h>
+#include <twinmcs/model/Obstacle.h>
+#include <twinmcs/model/WorldBounds.h>
+
+#include <memory>
+#include <vector>
+
+namespace twinmcs
+{
+    class StaticBroadphase;
+
+    /**
+     * The obstacles of a scenario as exact planar convex pieces (circles and convex polygons; non-convex
+     * polygons are decomposed), with a broadphase (FCL's dynamic AABB tree) over the static pieces so that a
+     * query costs about log(obstacles), and the world bounds.
+     *
+     * Every query is const, thread-safe, and allocation-free. Distances are exact (up to floating point):
+     * they are computed by our own planar code, never by FCL's distance(), which over-reports on boxes and
+     * convex prisms. A clearance of 0 means touching or overlapping; touching counts as a collision.
+     */
+    class CollisionWorld
+    {
+    public:
+        /** @throws ModelError if an obstacle cannot be decomposed into convex pieces. */
+        CollisionWorld(const WorldBounds &bounds, const std::vector<Obstacle> &obstacles, const PairGeometry &pair);
+        ~CollisionWorld();
+        CollisionWorld(const CollisionWorld &) = delete;
+        CollisionWorld &operator=(const CollisionWorld &) = delete;
+
+        const WorldBounds &bounds() const { return bounds_; }
+        const PairGeometry &pairGeometry() const { return pair_; }
+        /** All convex pieces at t = 0, static ones first. */
+        const std::vector<ConvexPiece> &pieces() const { return pieces_; }
+        /** Number of scenario obstacles. */
+        std::size_t obstacleCount() const { return obstacleCount_; }
+
+        /**
+         * Exact distance (px) between the pair at `pose` (two discs and the stick) and the nearest obstacle at
+         * time t (s), or `cap` if every obstacle is at least `cap` away. 0 when touching or overlapping.
+         */
+        double obstacleClearance(const PairPose &pose, double t = 0.0, double cap = kNoCap) const;
+
+        /**
+         * Exact distance (px) from the pair at `pose` to the world's boundary: positive when the whole pair is
+         * strictly inside, 0 when it touches or crosses the boundary.
+         */
+        double boundsClearance(const PairPose &pose) const;
+
+        /** Exact distance (px) between two pairs of this world's geometry; 0 when touching or overlapping. */
+        double pairClearance(const PairPose &a, const PairPose &b) const;
+
+        /** min(obstacleClearance, boundsClearance): the pair's clearance from everything static or moving. */
+        double clearance(const PairPose &pose, double t = 0.0, double cap = kNoCap) const;
+
+        /** A cap meaning "no cap". */
+        static constexpr double kNoCap = 1e300;
+
+    private:
+        WorldBounds bounds_;
+        PairGeometry pair_;
+        std::vector<ConvexPiece> pieces_;
+        std::size_t staticPieceCount_{0};
+        std::size_t obstacleCount_{0};
+        std::unique_ptr<StaticBroadphase> broadphase_;
+    };
+}  // namespace twinmcs

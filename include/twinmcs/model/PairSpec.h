@@ -1,0 +1,33 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+#include <twinmcs/model/Vec2.h>
+
+#include <string>
+
+namespace twinmcs
+{
+    /** The two robot centres of a pair at one instant, px: i and j (the stick heading points from i to j). */
+    struct PairPlacement
+    {
+        Vec2 i;
+        Vec2 j;
+    };
+
+    /** A robot pair of a scenario: its name, start and goal placements. */
+    class PairSpec
+    {
+    public:
+        /** @throws ModelError ("name") unless name matches [A-Za-z0-9_.-]+, or ("start", "goal") if not finite. */
+        PairSpec(std::string name, const PairPlacement &start, const PairPlacement &goal);
+
+        const std::string &name() const { return name_; }
+        const PairPlacement &start() const { return start_; }
+        const PairPlacement &goal() const { return goal_; }
+
+    private:
+        std::string name_;
+        PairPlacement start_;
+        PairPlacement goal_;
+    };
+}  // namespace twinmcs

@@ -1,0 +1,55 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+#include <twinmcs/model/PairTrajectory.h>
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace twinmcs
+{
+    /** The outcome of a plan (FORMATS.md section 2, `status`). */
+    enum class PlanStatus
+    {
+        Exact,
+        Approximate,
+        InvalidStart,
+        InvalidGoal,
+        Timeout,
+        Error
+    };
+
+    /** The file spelling of a status: "exact", "approximate", "invalid_start", ... */
+    const char *toString(PlanStatus status);
+    /** The status spelled `text`, or nothing if it is not one. */
+    std::optional<PlanStatus> planStatusFromString(const std::string &text);
+
+    /** One pair's part of a plan: its name and timed waypoints. */
+    struct PlanPair
+    {
+        std::string name;
+        std::vector<Waypoint> waypoints;
+    };
+
+    /**
+     * A plan file's content (FORMATS.md section 2): a plain record, validated by the reader and by
+     * PlanValidator, not by itself.
+     */
+    struct Plan
+    {
+        std::string format{"twinmcs-plan/1"};
+        std::string scenario;
+        std::string planner;
+        std::uint64_t seed{0};
+        PlanStatus status{PlanStatus::Error};
+        double planningTime{0.0};
+        /** Why, for invalid_*, timeout and error (empty otherwise). */
+        std::string message;
+        std::vector<PlanPair> pairs;
+        /** Per pair name: metric name -> value (path_length, steps, turns, ...). */
+        std::map<std::string, std::map<std::string, double>> metrics;
+    };
+}  // namespace twinmcs
