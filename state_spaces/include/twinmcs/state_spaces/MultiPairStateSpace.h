@@ -4,6 +4,7 @@
 #include <twinmcs/state_spaces/StickPairStateSpace.h>
 
 #include <memory>
+#include <vector>
 
 namespace twinmcs
 {
@@ -37,10 +38,14 @@ namespace twinmcs
         ~MultiPairStateSpace() override = default;
 
         unsigned int pairCount() const { return getSubspaceCount(); }
-        /** The subspace of pair k. */
+        /** The subspace of pair k. @throws ompl::Exception if k >= pairCount(). */
         const StickPairStateSpacePtr &pairSpace(unsigned int k) const;
         /** Sets the centre bounds of every pair, px. */
         void setCenterBounds(double xmin, double ymin, double xmax, double ymax);
+
+        /** Allocates a StateType (as OMPL's SE2StateSpace does), so that `as<StateType>()` is well defined. */
+        ompl::base::State *allocState() const override;
+        void freeState(ompl::base::State *state) const override;
 
         /** Registers the stick centres of the first two pairs (or the one pair) as the default projection. */
         void registerProjections() override;

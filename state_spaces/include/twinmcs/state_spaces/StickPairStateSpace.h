@@ -38,7 +38,7 @@ namespace twinmcs
             double centerY() const { return as<ompl::base::RealVectorStateSpace::StateType>(kCenter)->values[1]; }
             /** Stick centre, px. */
             Eigen::Vector2d center() const { return {centerX(), centerY()}; }
-            /** Heading from robot i to robot j, rad in (-pi, pi]. */
+            /** Heading from robot i to robot j, rad in [-pi, pi) (the bounds of OMPL 1.5's SO2 space). */
             double heading() const { return as<ompl::base::SO2StateSpace::StateType>(kHeading)->value; }
             /** Centre distance, px. */
             double separation() const { return as<ompl::base::RealVectorStateSpace::StateType>(kSeparation)->values[0]; }
@@ -52,7 +52,7 @@ namespace twinmcs
                 as<ompl::base::RealVectorStateSpace::StateType>(kCenter)->values[0] = x;
                 as<ompl::base::RealVectorStateSpace::StateType>(kCenter)->values[1] = y;
             }
-            /** Sets the heading, wrapped into (-pi, pi]. */
+            /** Sets the heading (rad, any finite value), wrapped into [-pi, pi). */
             void setHeading(double heading);
             void setSeparation(double separation)
             {
@@ -77,6 +77,10 @@ namespace twinmcs
         double length() const { return length_; }
         double tolerance() const { return tolerance_; }
         double reach() const { return reach_; }
+
+        /** Allocates a StateType (as OMPL's SE2StateSpace does), so that `as<StateType>()` is well defined. */
+        ompl::base::State *allocState() const override;
+        void freeState(ompl::base::State *state) const override;
 
         /** Registers the stick centre (x, y) as the default projection (for KPIECE, SBL, ProjEST, ...). */
         void registerProjections() override;

@@ -1,0 +1,47 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+#include <twinmcs/model/Plan.h>
+#include <twinmcs/model/Scenario.h>
+#include <twinmcs/planners/PlannerRegistry.h>
+
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace twinmcs
+{
+    /** What `twinmcs plan` asks for. */
+    struct PlanRequest
+    {
+        /** A name from the registry. */
+        std::string planner;
+        /** Seed of OMPL's random generators (0 is mapped to a fixed non-zero seed). */
+        std::uint64_t seed{1};
+        /** Bound on the whole call's planning and simplification, s. */
+        double timeLimit{10.0};
+        /** Shorten the path of non-optimising planners (PathSimplifier, re-checked by the certified validator). */
+        bool simplify{true};
+        /** Planner parameters by name (any parameter the planner declares). */
+        std::vector<std::pair<std::string, std::string>> params;
+        /**
+         * If > 0, the planner also stops after this many evaluations of its termination condition (about one
+         * per iteration): a deterministic budget, so anytime planners give the same plan for the same seed.
+         */
+        unsigned long maxIterations{0};
+    };
+
+    /**
+     * Plans every pair of `scenario` with the requested planner and returns the plan with its metrics.
+     * Planning outcomes (no path, invalid start, ...) are plan statuses, not exceptions.
+     *
+     * Call it once per process for reproducible results: OMPL's seed can only be set before its first
+     * random number generator exists.
+     *
+     * @throws ompl::Exception for an unknown planner, an unknown parameter or a value the planner refuses,
+     *         or a time limit that is not finite and positive.
+     */
+    Plan planScenario(const Scenario &scenario, const PlanRequest &request,
+                      const PlannerRegistry &registry = PlannerRegistry::builtIn());
+}  // namespace twinmcs

@@ -1,0 +1,65 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+#include <twinmcs/collision/CollisionWorld.h>
+#include <twinmcs/model/Plan.h>
+#include <twinmcs/model/Scenario.h>
+#include <twinmcs/validity/PairStateView.h>
+
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/geometric/PathGeometric.h>
+
+#include <memory>
+#include <vector>
+
+namespace twinmcs
+{
+    /**
+     * A scenario made ready for OMPL: its collision world, the state space (a StickPairStateSpace for one
+     * pair, a MultiPairStateSpace for several, planned jointly), space information with the exact
+     * PairValidityChecker and the CertifiedMotionValidator, and the start and goal states.
+     */
+    class ScenarioSetup
+    {
+    public:
+        /** @throws ModelError if an obstacle cannot be decomposed; ompl::Exception on more pairs than supported. */
+        explicit ScenarioSetup(const Scenario &scenario);
+
+        const Scenario &scenario() const { return scenario_; }
+        const std::shared_ptr<const CollisionWorld> &world() const { return world_; }
+        const ompl::base::SpaceInformationPtr &spaceInformation() const { return si_; }
+        const PairStateView &view() const { return view_; }
+
+        /**
+         * A problem definition with the start state and the goal: a GoalState at the scenario's goal whose
+         * threshold is goal_tolerance. The state-space distance bounds each robot's displacement, so any state
+         * within the threshold has both robots of every pair within goal_tolerance of their goals.
+         */
+        ompl::base::ProblemDefinitionPtr makeProblemDefinition() const;
+
+        /** The start (or goal) joint state; the caller frees it with si->freeState. */
+        ompl::base::State *allocStartState() const;
+        ompl::base::State *allocGoalState() const;
+
+        /** True if both robots of every pair are within goal_tolerance of their goals at `state`. */
+        bool reachesGoal(const ompl::base::State *state) const;
+
+        /**
+         * The path as plan pairs (FORMATS.md section 2): one waypoint per path state, timed so that no robot
+         * centre exceeds robot.max_speed (see docs/architecture.md for the bound), segments where nothing
+         * moves dropped.
+         */
+        std::vector<PlanPair> toPlanPairs(const ompl::geometric::PathGeometric &path) const;
+
+        /** Fills plan.metrics from plan.pairs (path_length, steps, turns and the extended figures). */
+        void addMetrics(Plan &plan) const;
+
+    private:
+        Scenario scenario_;
+        std::shared_ptr<const CollisionWorld> world_;
+        ompl::base::StateSpacePtr space_;
+        ompl::base::SpaceInformationPtr si_;
+        PairStateView view_;
+    };
+}  // namespace twinmcs

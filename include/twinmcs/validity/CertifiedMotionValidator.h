@@ -1,0 +1,61 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+#include <twinmcs/validity/PairValidityChecker.h>
+
+#include <ompl/base/MotionValidator.h>
+
+#include <memory>
+#include <utility>
+
+namespace twinmcs
+{
+    /**
+     * A motion validator that never accepts a motion that collides at any instant: conservative advancement
+     * on exact clearance.
+     *
+     * Along a motion between two states the pairs follow FORMATS.md section 2 (centre and separation linear,
+     * heading along the shorter arc). For pair k, no point of its discs or stick moves farther than
+     * D_k = |dc| + reach * |dheading| + |dseparation| / 2 over the whole motion, at a constant bound on the
+     * rate. At fraction u the exact clearance c of pair k from bounds and obstacles therefore stays above the
+     * safety margin m for every fraction up to u + (c - m) / D_k, and its clearance from pair l for
+     * (c_kl - m) / (D_k + D_l). The validator advances by the smallest such step until it reaches the end,
+     * or finds a clearance at or below the margin (a collision, or too close to certify). There is no
+     * resolution parameter to get wrong: the step comes from the geometry.
+     *
+     * const and thread-safe apart from OMPL's valid/invalid counters; no allocation, no logging.
+     */
+    class CertifiedMotionValidator : public ompl::base::MotionValidator
+    {
+    public:
+        /**
+         * @param si whose validity checker is a PairValidityChecker (set it first).
+         * @throws ompl::Exception otherwise.
+         */
+        explicit CertifiedMotionValidator(const ompl::base::SpaceInformationPtr &si);
+
+        /** True if the motion from s1 to s2 is valid at every instant (s1 is assumed valid, as in OMPL). */
+        bool checkMotion(const ompl::base::State *s1, const ompl::base::State *s2) const override;
+
+        /**
+         * As above; on failure lastValid.first (if not null) receives the last certified state and
+         * lastValid.second its fraction of the motion in [0, 1).
+         */
+        bool checkMotion(const ompl::base::State *s1, const ompl::base::State *s2,
+                         std::pair<ompl::base::State *, double> &lastValid) const override;
+
+        /**
+         * The largest number of advancement steps one check may take before it gives up and calls the motion
+         * invalid (conservatively); default 100000.
+         */
+        void setMaxSteps(unsigned int steps);
+        unsigned int getMaxSteps() const { return maxSteps_; }
+
+    private:
+        /** Returns the certified fraction: 1 if the whole motion is valid, else the last certified one. */
+        double certifiedFraction(const ompl::base::State *s1, const ompl::base::State *s2) const;
+
+        std::shared_ptr<const PairValidityChecker> checker_;
+        unsigned int maxSteps_{100000};
+    };
+}  // namespace twinmcs

@@ -1,0 +1,25 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace twinmcs
+{
+    /** Exit statuses of the command-line tool (FORMATS.md section 3). */
+    enum ExitCode : int
+    {
+        kExitOk = 0,
+        kExitFailure = 1,
+        kExitUsage = 2,
+        kExitApproximate = 3,
+        kExitInvalidEndpoint = 4
+    };
+
+    /** `twinmcs plan SCENARIO --planner NAME ...`; args exclude the command word. */
+    int runPlanCommand(const std::vector<std::string> &args);
+    /** `twinmcs validate SCENARIO PLAN.json`. */
+    int runValidateCommand(const std::vector<std::string> &args);
+    /** `twinmcs planners`. */
+    int runPlannersCommand(const std::vector<std::string> &args);
+}  // namespace twinmcs

@@ -1,0 +1,43 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "Commands.h"
+
+#include <twinmcs/planners/PlannerRegistry.h>
+#include <twinmcs/state_spaces/StickPairStateSpace.h>
+
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/util/Console.h>
+
+#include <iostream>
+#include <memory>
+
+namespace twinmcs
+{
+    int runPlannersCommand(const std::vector<std::string> &args)
+    {
+        if (!args.empty())
+        {
+            std::cerr << "twinmcs planners: takes no arguments\n";
+            return kExitUsage;
+        }
+        ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+        // A small space so that each planner can be built and asked for its parameters.
+        auto space = std::make_shared<StickPairStateSpace>(20.0, 0.5, 15.0);
+        space->setCenterBounds(0.0, 0.0, 100.0, 100.0);
+        auto si = std::make_shared<ompl::base::SpaceInformation>(space);
+        si->setStateValidityChecker([](const ompl::base::State *) { return true; });
+        si->setup();
+        for (const PlannerInfo &info : PlannerRegistry::builtIn().planners())
+        {
+            std::cout << info.name << "  " << info.description << (info.optimizing ? " [optimising]" : "") << "\n";
+            const auto planner = info.make(si);
+            for (const auto &[name, param] : planner->params().getParams())
+            {
+                std::cout << "    " << name << " = " << param->getValue();
+                if (!param->getRangeSuggestion().empty())
+                    std::cout << "  (range " << param->getRangeSuggestion() << ")";
+                std::cout << "\n";
+            }
+        }
+        return kExitOk;
+    }
+}  // namespace twinmcs

@@ -1,0 +1,218 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include <twinmcs/collision/CollisionWorld.h>
+
+#include "StaticBroadphase.h"
+
+#include <twinmcs/collision/ConvexDecomposition.h>
+#include <twinmcs/collision/PlanarGeometry.h>
+#include <twinmcs/model/ModelError.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <string>
+
+namespace twinmcs
+{
+    namespace
+    {
+        // A pair at one pose, on the stack: its two disc centres, stick corners and axis-aligned box.
+        struct PairShape
+        {
+            Vec2 discI;
+            Vec2 discJ;
+            std::array<Vec2, 4> stick;
+            Vec2 lo;
+            Vec2 hi;
+        };
+
+        PairShape shapeOf(const PairGeometry &geometry, const PairPose &pose)
+        {
+            PairShape s;
+            s.discI = pose.robotI();
+            s.discJ = pose.robotJ();
+            s.stick = geometry.stickCorners(pose);
+            const Vec2 r = Vec2::Constant(geometry.robotRadius());
+            s.lo = (s.discI - r).cwiseMin(s.discJ - r);
+            s.hi = (s.discI + r).cwiseMax(s.discJ + r);
+            for (const Vec2 &c : s.stick)
+            {
+                s.lo = s.lo.cwiseMin(c);
+                s.hi = s.hi.cwiseMax(c);
+            }
+            return s;
+        }
+
+        PairShape translated(const PairShape &s, const Vec2 &offset)
+        {
+            PairShape t = s;
+            t.discI += offset;
+            t.discJ += offset;
+            for (Vec2 &c : t.stick)
+            {
+                c += offset;
+            }
+            t.lo += offset;
+            t.hi += offset;
+            return t;
+        }
+
+        // Euclidean distance between the boxes [alo, ahi] and [blo, bhi] (0 when they overlap): a lower bound
+        // on the distance between anything inside them.
+        double boxDistance(const Vec2 &alo, const Vec2 &ahi, const Vec2 &blo, const Vec2 &bhi)
+        {
+            const double gx = std::max(0.0, std::max(blo.x() - ahi.x(), alo.x() - bhi.x()));
+            const double gy = std::max(0.0, std::max(blo.y() - ahi.y(), alo.y() - bhi.y()));
+            return std::hypot(gx, gy);
+        }
+
+        // Exact distance between the pair s (discs of radius r) and the piece at its t = 0 place.
+        double pieceDistance(const PairShape &s, double r, const ConvexPiece &piece)
+        {
+            if (piece.isCircle())
+            {
+                const double d = std::min(discDiscDistance(s.discI, r, piece.center(), piece.radius()),
+                                          discDiscDistance(s.discJ, r, piece.center(), piece.radius()));
+                if (d == 0.0)
+                {
+                    return 0.0;
+                }
+                return std::min(d, discConvexDistance(piece.center(), piece.radius(), s.stick.data(), s.stick.size()));
+            }
+            const Vec2 *v = piece.vertices().data();
+            const std::size_t n = piece.vertices().size();
+            const double d = std::min(discConvexDistance(s.discI, r, v, n), discConvexDistance(s.discJ, r, v, n));
+            if (d == 0.0)
+            {
+                return 0.0;
+            }
+            return std::min(d, convexDistance(s.stick.data(), s.stick.size(), v, n));
+        }
+
+        // Exact distance between two pairs with discs of radius r.
+        double shapeDistance(const PairShape &a, const PairShape &b, double r)
+        {
+            double d = std::min(std::min(discDiscDistance(a.discI, r, b.discI, r), discDiscDistance(a.discI, r, b.discJ, r)),
+                                std::min(discDiscDistance(a.discJ, r, b.discI, r), discDiscDistance(a.discJ, r, b.discJ, r)));
+            const std::size_t n = a.stick.size();
+            d = std::min(d, std::min(discConvexDistance(a.discI, r, b.stick.data(), n),
+                                     discConvexDistance(a.discJ, r, b.stick.data(), n)));
+            d = std::min(d, std::min(discConvexDistance(b.discI, r, a.stick.data(), n),
+                                     discConvexDistance(b.discJ, r, a.stick.data(), n)));
+            return std::min(d, convexDistance(a.stick.data(), n, b.stick.data(), n));
+        }
+
+        // The convex pieces of obstacle o.
+        void addPieces(const Obstacle &obstacle, std::size_t o, std::vector<ConvexPiece> &out)
+        {
+            switch (obstacle.shape())
+            {
+                case Obstacle::Shape::Circle:
+                    out.push_back(ConvexPiece::circle(obstacle.center(), obstacle.radius(), o, obstacle.motion()));
+                    break;
+                case Obstacle::Shape::Rectangle:
+                {
+                    std::vector<Vec2> corners = obstacle.outline();
+                    if (signedArea(corners.data(), corners.size()) < 0.0)
+                    {
+                        std::reverse(corners.begin(), corners.end());
+                    }
+                    out.push_back(ConvexPiece::polygon(std::move(corners), o, obstacle.motion()));
+                    break;
+                }
+                case Obstacle::Shape::Polygon:
+                    for (std::vector<Vec2> &piece : decomposeSimplePolygon(obstacle.outline()))
+                    {
+                        out.push_back(ConvexPiece::polygon(std::move(piece), o, obstacle.motion()));
+                    }
+                    break;
+            }
+        }
+    }  // namespace
+
+    CollisionWorld::CollisionWorld(const WorldBounds &bounds, const std::vector<Obstacle> &obstacles,
+                                   const PairGeometry &pair)
+      : bounds_(bounds), pair_(pair), obstacleCount_(obstacles.size())
+    {
+        std::vector<ConvexPiece> moving;
+        for (std::size_t o = 0; o < obstacles.size(); ++o)
+        {
+            try
+            {
+                addPieces(obstacles[o], o, obstacles[o].motion().isStatic() ? pieces_ : moving);
+            }
+            catch (const ModelError &e)
+            {
+                const std::string field = e.field().empty() ? "" : "." + e.field();
+                throw ModelError("obstacles[" + std::to_string(o) + "]" + field, e.reason());
+            }
+        }
+        staticPieceCount_ = pieces_.size();
+        pieces_.insert(pieces_.end(), moving.begin(), moving.end());
+        broadphase_ = std::make_unique<StaticBroadphase>(pieces_, staticPieceCount_);
+    }
+
+    CollisionWorld::~CollisionWorld() = default;
+
+    double CollisionWorld::obstacleClearance(const PairPose &pose, double t, double cap) const
+    {
+        if (!(cap > 0.0))
+        {
+            return 0.0;
+        }
+        const PairShape shape = shapeOf(pair_, pose);
+        const double r = pair_.robotRadius();
+        // best only shrinks; the walk rereads it, so subtrees farther than the nearest piece found are skipped.
+        double best = cap;
+        broadphase_->forEachNear(shape.lo, shape.hi, best, [&](std::size_t k) {
+            const ConvexPiece &piece = pieces_[k];
+            if (boxDistance(shape.lo, shape.hi, piece.aabbMin(), piece.aabbMax()) < best)
+            {
+                best = std::min(best, pieceDistance(shape, r, piece));
+            }
+            return best > 0.0;
+        });
+        for (std::size_t k = staticPieceCount_; k < pieces_.size() && best > 0.0; ++k)
+        {
+            const ConvexPiece &piece = pieces_[k];
+            // Move the pair back by the piece's displacement instead of moving the piece: same distance.
+            const Vec2 back = -piece.motion().displacementAt(t);
+            const Vec2 lo = shape.lo + back;
+            const Vec2 hi = shape.hi + back;
+            if (boxDistance(lo, hi, piece.aabbMin(), piece.aabbMax()) < best)
+            {
+                best = std::min(best, pieceDistance(translated(shape, back), r, piece));
+            }
+        }
+        return best;
+    }
+
+    double CollisionWorld::boundsClearance(const PairPose &pose) const
+    {
+        const Vec2 lo(bounds_.xmin(), bounds_.ymin());
+        const Vec2 hi(bounds_.xmax(), bounds_.ymax());
+        const double r = pair_.robotRadius();
+        const auto wallGap = [&](const Vec2 &p, double inflate) {
+            const Vec2 low = p - lo;
+            const Vec2 high = hi - p;
+            return std::min(low.minCoeff(), high.minCoeff()) - inflate;
+        };
+        double d = std::min(wallGap(pose.robotI(), r), wallGap(pose.robotJ(), r));
+        for (const Vec2 &c : pair_.stickCorners(pose))
+        {
+            d = std::min(d, wallGap(c, 0.0));
+        }
+        return std::max(0.0, d);
+    }
+
+    double CollisionWorld::pairClearance(const PairPose &a, const PairPose &b) const
+    {
+        return shapeDistance(shapeOf(pair_, a), shapeOf(pair_, b), pair_.robotRadius());
+    }
+
+    double CollisionWorld::clearance(const PairPose &pose, double t, double cap) const
+    {
+        const double walls = boundsClearance(pose);
+        return obstacleClearance(pose, t, std::min(cap, walls));
+    }
+}  // namespace twinmcs

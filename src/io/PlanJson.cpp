@@ -1,0 +1,413 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include <twinmcs/io/PlanJson.h>
+
+#include <nlohmann/json.hpp>
+
+#include <atomic>
+#include <cerrno>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <fcntl.h>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <unistd.h>
+#include <utility>
+#include <vector>
+
+namespace twinmcs
+{
+    namespace
+    {
+        using Json = nlohmann::ordered_json;
+
+        constexpr const char *kFormat = "twinmcs-plan/1";
+        constexpr const char *kWriterSource = "<plan>";
+        // Integral metrics below this magnitude are written as JSON integers; they read back exactly.
+        constexpr double kExactIntegerLimit = 9007199254740992.0;  // 2^53
+
+        std::string join(const std::string &path, const std::string &key)
+        {
+            return path.empty() ? key : path + "." + key;
+        }
+
+        std::string index(const std::string &path, std::size_t k)
+        {
+            return path + "[" + std::to_string(k) + "]";
+        }
+
+        std::string numberText(double value)
+        {
+            std::ostringstream out;
+            out.precision(17);
+            out << value;
+            return out.str();
+        }
+
+        const char *typeName(const Json &value)
+        {
+            return value.type_name();
+        }
+
+        bool isIntegralMetric(double value)
+        {
+            return std::isfinite(value) && std::floor(value) == value && std::abs(value) < kExactIntegerLimit &&
+                   !(value == 0.0 && std::signbit(value));
+        }
+
+        // The checks shared by the writer and the reader on a plan's content, so that the writer never
+        // writes what the reader refuses.
+        void checkContent(const Plan &plan, const std::string &source)
+        {
+            if (plan.format != kFormat)
+                throw PlanError(source, "format", "must be \"" + std::string(kFormat) + "\", got \"" + plan.format + "\"");
+            if (!std::isfinite(plan.planningTime) || plan.planningTime < 0.0)
+                throw PlanError(source, "planning_time", "must be a finite number >= 0, got " +
+                                                             numberText(plan.planningTime));
+            const bool carriesPaths = plan.status == PlanStatus::Exact || plan.status == PlanStatus::Approximate;
+            if (carriesPaths && plan.pairs.empty())
+                throw PlanError(source, "pairs", std::string("must not be empty for status ") + toString(plan.status));
+            for (std::size_t p = 0; p < plan.pairs.size(); ++p)
+            {
+                const PlanPair &pair = plan.pairs[p];
+                const std::string path = index("pairs", p);
+                if (pair.waypoints.empty())
+                    throw PlanError(source, path + ".waypoints", "must hold at least one waypoint");
+                for (std::size_t k = 0; k < pair.waypoints.size(); ++k)
+                    for (std::size_t c = 0; c < pair.waypoints[k].size(); ++c)
+                        if (!std::isfinite(pair.waypoints[k][c]))
+                            throw PlanError(source, index(index(path + ".waypoints", k), c),
+                                            "must be a finite number, got " + numberText(pair.waypoints[k][c]));
+                const auto metrics = plan.metrics.find(pair.name);
+                if (metrics == plan.metrics.end())
+                    throw PlanError(source, join("metrics", pair.name),
+                                    "every pair needs metrics (path_length, steps, turns)");
+                for (const char *required : {"path_length", "steps", "turns"})
+                    if (metrics->second.count(required) == 0)
+                        throw PlanError(source, join(join("metrics", pair.name), required), "is required");
+            }
+            for (const auto &[name, values] : plan.metrics)
+                for (const auto &[key, value] : values)
+                {
+                    const std::string path = join(join("metrics", name), key);
+                    if (!std::isfinite(value))
+                        throw PlanError(source, path, "must be a finite number, got " + numberText(value));
+                    const bool count = key == "steps" || key == "turns";
+                    if (count && (!isIntegralMetric(value) || value < 0.0))
+                        throw PlanError(source, path, "must be a non-negative integer, got " + numberText(value));
+                    if (key == "path_length" && value < 0.0)
+                        throw PlanError(source, path, "must be >= 0, got " + numberText(value));
+                }
+        }
+
+        // --- Reading -------------------------------------------------------------------------------------
+
+        class Reader
+        {
+        public:
+            explicit Reader(std::string source) : source_(std::move(source))
+            {
+            }
+
+            [[noreturn]] void fail(const std::string &path, const std::string &reason) const
+            {
+                throw PlanError(source_, path, reason);
+            }
+
+            const Json &member(const Json &object, const std::string &path, const char *key) const
+            {
+                const auto it = object.find(key);
+                if (it == object.end())
+                    fail(join(path, key), "is required");
+                return *it;
+            }
+
+            std::string string(const Json &value, const std::string &path) const
+            {
+                if (!value.is_string())
+                    fail(path, std::string("must be a string, got ") + typeName(value));
+                return value.get<std::string>();
+            }
+
+            double finiteNumber(const Json &value, const std::string &path) const
+            {
+                if (!value.is_number())
+                    fail(path, std::string("must be a number, got ") + typeName(value));
+                const double number = value.get<double>();
+                if (!std::isfinite(number))
+                    fail(path, "must be a finite number, got " + numberText(number));
+                return number;
+            }
+
+            std::uint64_t unsignedInteger(const Json &value, const std::string &path) const
+            {
+                if (value.is_number_unsigned())
+                    return value.get<std::uint64_t>();
+                if (value.is_number_integer())
+                    fail(path, "must be a non-negative integer, got " + std::to_string(value.get<std::int64_t>()));
+                if (value.is_number())
+                    fail(path, "must be a non-negative integer that fits 64 bits, got " +
+                                   numberText(value.get<double>()));
+                fail(path, std::string("must be a non-negative integer, got ") + typeName(value));
+            }
+
+            const Json &array(const Json &value, const std::string &path) const
+            {
+                if (!value.is_array())
+                    fail(path, std::string("must be an array, got ") + typeName(value));
+                return value;
+            }
+
+            const Json &object(const Json &value, const std::string &path) const
+            {
+                if (!value.is_object())
+                    fail(path, std::string("must be an object, got ") + typeName(value));
+                return value;
+            }
+
+            Waypoint waypoint(const Json &value, const std::string &path) const
+            {
+                array(value, path);
+                if (value.size() != 5)
+                    fail(path, "must hold exactly 5 numbers [t, x_i, y_i, x_j, y_j], got " +
+                                   std::to_string(value.size()) + " values");
+                Waypoint w{};
+                for (std::size_t c = 0; c < 5; ++c)
+                    w[c] = finiteNumber(value[c], index(path, c));
+                return w;
+            }
+
+            PlanPair pair(const Json &value, const std::string &path) const
+            {
+                object(value, path);
+                PlanPair pair;
+                pair.name = string(member(value, path, "name"), join(path, "name"));
+                const std::string wpath = join(path, "waypoints");
+                const Json &waypoints = array(member(value, path, "waypoints"), wpath);
+                if (waypoints.empty())
+                    fail(wpath, "must hold at least one waypoint");
+                pair.waypoints.reserve(waypoints.size());
+                for (std::size_t k = 0; k < waypoints.size(); ++k)
+                    pair.waypoints.push_back(waypoint(waypoints[k], index(wpath, k)));
+                return pair;
+            }
+
+            Plan plan(const Json &root) const
+            {
+                object(root, "");
+                Plan plan;
+                plan.format = string(member(root, "", "format"), "format");
+                if (plan.format != kFormat)
+                    fail("format", "must be \"" + std::string(kFormat) + "\", got \"" + plan.format + "\"");
+                plan.scenario = string(member(root, "", "scenario"), "scenario");
+                plan.planner = string(member(root, "", "planner"), "planner");
+                plan.seed = unsignedInteger(member(root, "", "seed"), "seed");
+                const std::string status = string(member(root, "", "status"), "status");
+                const auto parsed = planStatusFromString(status);
+                if (!parsed)
+                    fail("status", "must be one of exact, approximate, invalid_start, invalid_goal, timeout, error; got \"" +
+                                       status + "\"");
+                plan.status = *parsed;
+                plan.planningTime = finiteNumber(member(root, "", "planning_time"), "planning_time");
+                if (plan.planningTime < 0.0)
+                    fail("planning_time", "must be >= 0, got " + numberText(plan.planningTime));
+                if (const auto message = root.find("message"); message != root.end())
+                    plan.message = string(*message, "message");
+                const Json &pairs = array(member(root, "", "pairs"), "pairs");
+                for (std::size_t p = 0; p < pairs.size(); ++p)
+                    plan.pairs.push_back(pair(pairs[p], index("pairs", p)));
+                const Json &metrics = object(member(root, "", "metrics"), "metrics");
+                for (const auto &[name, values] : metrics.items())
+                {
+                    const std::string path = join("metrics", name);
+                    object(values, path);
+                    auto &into = plan.metrics[name];
+                    for (const auto &[key, value] : values.items())
+                        into[key] = finiteNumber(value, join(path, key));
+                }
+                checkContent(plan, source_);
+                return plan;
+            }
+
+        private:
+            std::string source_;
+        };
+
+        // Refuses duplicate keys (nlohmann keeps the last one silently, which would hide a mistake).
+        Json parseStrict(const std::string &text, const std::string &source)
+        {
+            std::vector<std::set<std::string>> keys;
+            const auto callback = [&](int, Json::parse_event_t event, Json &parsed) {
+                switch (event)
+                {
+                    case Json::parse_event_t::object_start:
+                        keys.emplace_back();
+                        break;
+                    case Json::parse_event_t::object_end:
+                        keys.pop_back();
+                        break;
+                    case Json::parse_event_t::key:
+                        if (!keys.back().insert(parsed.get<std::string>()).second)
+                            throw PlanError(source, "", "duplicate key \"" + parsed.get<std::string>() + "\"");
+                        break;
+                    default:
+                        break;
+                }
+                return true;
+            };
+            try
+            {
+                return Json::parse(text, callback);
+            }
+            catch (const Json::parse_error &e)
+            {
+                std::string what = e.what();
+                const std::size_t end = what.find("] ");
+                if (what.rfind("[json.exception", 0) == 0 && end != std::string::npos)
+                    what = what.substr(end + 2);
+                throw PlanError(source, "", "not valid JSON: " + what);
+            }
+        }
+
+        std::string systemError(int error)
+        {
+            return std::strerror(error);
+        }
+
+        // Writes all of `text` to `fd`; false (with errno set) on failure.
+        bool writeAll(int fd, const std::string &text)
+        {
+            const char *data = text.data();
+            std::size_t left = text.size();
+            while (left > 0)
+            {
+                const ssize_t written = ::write(fd, data, left);
+                if (written < 0)
+                {
+                    if (errno == EINTR)
+                        continue;
+                    return false;
+                }
+                data += written;
+                left -= static_cast<std::size_t>(written);
+            }
+            return true;
+        }
+    }  // namespace
+
+    PlanError::PlanError(std::string file, std::string keyPath, std::string reason)
+      : ompl::Exception(keyPath.empty() ? file + ": " + reason : file + ": " + keyPath + ": " + reason)
+      , file_(std::move(file))
+      , keyPath_(std::move(keyPath))
+      , reason_(std::move(reason))
+    {
+    }
+
+    std::string writePlanJson(const Plan &plan)
+    {
+        checkContent(plan, kWriterSource);
+        Json root = Json::object();
+        root["format"] = plan.format;
+        root["scenario"] = plan.scenario;
+        root["planner"] = plan.planner;
+        root["seed"] = plan.seed;
+        root["status"] = toString(plan.status);
+        root["planning_time"] = plan.planningTime;
+        if (!plan.message.empty())
+            root["message"] = plan.message;
+        Json pairs = Json::array();
+        for (const PlanPair &pair : plan.pairs)
+        {
+            Json waypoints = Json::array();
+            for (const Waypoint &w : pair.waypoints)
+                waypoints.push_back(Json(w));
+            Json entry = Json::object();
+            entry["name"] = pair.name;
+            entry["waypoints"] = std::move(waypoints);
+            pairs.push_back(std::move(entry));
+        }
+        root["pairs"] = std::move(pairs);
+        Json metrics = Json::object();
+        for (const auto &[name, values] : plan.metrics)
+        {
+            Json entry = Json::object();
+            for (const auto &[key, value] : values)
+            {
+                if (isIntegralMetric(value))
+                    entry[key] = static_cast<std::int64_t>(value);
+                else
+                    entry[key] = value;
+            }
+            metrics[name] = std::move(entry);
+        }
+        root["metrics"] = std::move(metrics);
+        return root.dump(2) + "\n";
+    }
+
+    void writePlanFile(const Plan &plan, const std::string &path)
+    {
+        const std::string text = writePlanJson(plan);
+        const std::size_t slash = path.rfind('/');
+        const std::string dir = slash == std::string::npos ? "" : path.substr(0, slash + 1);
+        const std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
+        if (base.empty())
+            throw ompl::Exception("writePlanFile", path + ": not a file name");
+
+        static std::atomic<unsigned> counter{0};
+        std::string temp;
+        int fd = -1;
+        for (int attempt = 0; attempt < 100 && fd < 0; ++attempt)
+        {
+            temp = dir + "." + base + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++);
+            fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+            if (fd < 0 && errno != EEXIST)
+                break;
+        }
+        if (fd < 0)
+            throw ompl::Exception("writePlanFile", path + ": cannot create a temporary file: " + systemError(errno));
+
+        const bool written = writeAll(fd, text) && ::fsync(fd) == 0;
+        const int writeErrno = errno;
+        const bool closed = ::close(fd) == 0;
+        if (!written || !closed)
+        {
+            const int error = written ? errno : writeErrno;
+            ::unlink(temp.c_str());
+            throw ompl::Exception("writePlanFile", path + ": cannot write: " + systemError(error));
+        }
+        if (::rename(temp.c_str(), path.c_str()) != 0)
+        {
+            const int error = errno;
+            ::unlink(temp.c_str());
+            throw ompl::Exception("writePlanFile", path + ": cannot rename the temporary file into place: " +
+                                                       systemError(error));
+        }
+    }
+
+    Plan readPlanJson(const std::string &text, const std::string &sourceName)
+    {
+        if (text.size() > kMaxPlanBytes)
+            throw PlanError(sourceName, "", "larger than the limit of " + std::to_string(kMaxPlanBytes) + " bytes");
+        const Json root = parseStrict(text, sourceName);
+        return Reader(sourceName).plan(root);
+    }
+
+    Plan readPlanFile(const std::string &path)
+    {
+        std::ifstream in(path, std::ios::binary);
+        if (!in)
+            throw PlanError(path, "", "cannot open: " + systemError(errno));
+        in.seekg(0, std::ios::end);
+        const std::streamoff size = in.tellg();
+        if (size < 0)
+            throw PlanError(path, "", "cannot read its size (not a regular file?)");
+        if (static_cast<std::uint64_t>(size) > kMaxPlanBytes)
+            throw PlanError(path, "", "larger than the limit of " + std::to_string(kMaxPlanBytes) + " bytes");
+        in.seekg(0, std::ios::beg);
+        std::string text(static_cast<std::size_t>(size), '\0');
+        if (!in.read(text.data(), size))
+            throw PlanError(path, "", "cannot read the file");
+        return readPlanJson(text, path);
+    }
+}  // namespace twinmcs

@@ -1,0 +1,14 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include <twinmcs/model/ModelError.h>
+
+#include <utility>
+
+namespace twinmcs
+{
+    ModelError::ModelError(std::string field, std::string reason)
+      : ompl::Exception(field.empty() ? reason : field + ": " + reason)
+      , field_(std::move(field))
+      , reason_(std::move(reason))
+    {
+    }
+}  // namespace twinmcs

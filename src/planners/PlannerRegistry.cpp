@@ -1,0 +1,101 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include <twinmcs/planners/PlannerRegistry.h>
+
+#include <ompl/geometric/planners/est/BiEST.h>
+#include <ompl/geometric/planners/est/EST.h>
+#include <ompl/geometric/planners/fmt/FMT.h>
+#include <ompl/geometric/planners/informedtrees/BITstar.h>
+#include <ompl/geometric/planners/kpiece/BKPIECE1.h>
+#include <ompl/geometric/planners/kpiece/KPIECE1.h>
+#include <ompl/geometric/planners/prm/LazyPRM.h>
+#include <ompl/geometric/planners/prm/LazyPRMstar.h>
+#include <ompl/geometric/planners/prm/PRM.h>
+#include <ompl/geometric/planners/prm/PRMstar.h>
+#include <ompl/geometric/planners/rrt/BiTRRT.h>
+#include <ompl/geometric/planners/rrt/InformedRRTstar.h>
+#include <ompl/geometric/planners/rrt/LBTRRT.h>
+#include <ompl/geometric/planners/rrt/RRT.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/geometric/planners/rrt/RRTstar.h>
+#include <ompl/geometric/planners/rrt/TRRT.h>
+#include <ompl/geometric/planners/sbl/SBL.h>
+#include <ompl/util/Exception.h>
+
+#include <memory>
+#include <utility>
+
+namespace twinmcs
+{
+    namespace
+    {
+        template <typename PlannerT>
+        PlannerInfo ompl(std::string name, std::string description, bool optimizing)
+        {
+            return {std::move(name), std::move(description), optimizing,
+                    [](const ompl::base::SpaceInformationPtr &si) -> ompl::base::PlannerPtr {
+                        return std::make_shared<PlannerT>(si);
+                    }};
+        }
+
+        PlannerRegistry makeBuiltIn()
+        {
+            namespace og = ompl::geometric;
+            PlannerRegistry registry;
+            registry.add(ompl<og::RRT>("rrt", "OMPL RRT: rapidly-exploring random tree (LaValle 1998)", false));
+            registry.add(ompl<og::RRTConnect>("rrtconnect", "OMPL RRT-Connect: bidirectional RRT (Kuffner & LaValle 2000)", false));
+            registry.add(ompl<og::RRTstar>("rrtstar", "OMPL RRT*: asymptotically optimal RRT (Karaman & Frazzoli 2011)", true));
+            registry.add(ompl<og::InformedRRTstar>("informedrrtstar", "OMPL Informed RRT* (Gammell et al. 2014), rejection-sampled informed set", true));
+            registry.add(ompl<og::PRM>("prm", "OMPL PRM: probabilistic roadmap (Kavraki et al. 1996)", false));
+            registry.add(ompl<og::PRMstar>("prmstar", "OMPL PRM*: asymptotically optimal PRM (Karaman & Frazzoli 2011)", true));
+            registry.add(ompl<og::LazyPRM>("lazyprm", "OMPL Lazy PRM: roadmap with lazy collision checking (Bohlin & Kavraki 2000)", false));
+            registry.add(ompl<og::LazyPRMstar>("lazyprmstar", "OMPL Lazy PRM*", true));
+            registry.add(ompl<og::BITstar>("bitstar", "OMPL BIT*: batch informed trees (Gammell et al. 2015), rejection-sampled informed set", true));
+            registry.add(ompl<og::FMT>("fmt", "OMPL FMT*: fast marching tree (Janson et al. 2015)", true));
+            registry.add(ompl<og::EST>("est", "OMPL EST: expansive space trees (Hsu et al. 1997)", false));
+            registry.add(ompl<og::BiEST>("biest", "OMPL bidirectional EST", false));
+            registry.add(ompl<og::KPIECE1>("kpiece", "OMPL KPIECE: projection-based exploration (Sucan & Kavraki 2009)", false));
+            registry.add(ompl<og::BKPIECE1>("bkpiece", "OMPL bidirectional KPIECE", false));
+            registry.add(ompl<og::SBL>("sbl", "OMPL SBL: single-query bidirectional lazy planner (Sanchez & Latombe 2001)", false));
+            registry.add(ompl<og::LBTRRT>("lbtrrt", "OMPL LBT-RRT: lower-bound tree RRT, near-optimal (Salzman & Halperin 2014)", true));
+            registry.add(ompl<og::TRRT>("trrt", "OMPL T-RRT: transition-based RRT (Jaillet et al. 2010)", false));
+            registry.add(ompl<og::BiTRRT>("bitrrt", "OMPL bidirectional T-RRT", false));
+            return registry;
+        }
+    }  // namespace
+
+    const PlannerRegistry &PlannerRegistry::builtIn()
+    {
+        static const PlannerRegistry registry = makeBuiltIn();
+        return registry;
+    }
+
+    void PlannerRegistry::add(PlannerInfo info)
+    {
+        if (info.name.empty())
+            throw ompl::Exception("PlannerRegistry", "a planner needs a name");
+        if (!info.make)
+            throw ompl::Exception("PlannerRegistry", "planner '" + info.name + "' has no factory");
+        if (contains(info.name))
+            throw ompl::Exception("PlannerRegistry", "planner name '" + info.name + "' is already registered");
+        planners_.push_back(std::move(info));
+    }
+
+    bool PlannerRegistry::contains(const std::string &name) const
+    {
+        for (const auto &p : planners_)
+            if (p.name == name)
+                return true;
+        return false;
+    }
+
+    const PlannerInfo &PlannerRegistry::find(const std::string &name) const
+    {
+        for (const auto &p : planners_)
+            if (p.name == name)
+                return p;
+        std::string known;
+        for (const auto &p : planners_)
+            known += (known.empty() ? "" : ", ") + p.name;
+        throw ompl::Exception("PlannerRegistry", "unknown planner '" + name + "'; known planners: " + known);
+    }
+}  // namespace twinmcs

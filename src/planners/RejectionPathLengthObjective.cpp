@@ -1,0 +1,21 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include <twinmcs/planners/RejectionPathLengthObjective.h>
+
+#include <ompl/base/samplers/informed/RejectionInfSampler.h>
+
+#include <memory>
+
+namespace twinmcs
+{
+    RejectionPathLengthObjective::RejectionPathLengthObjective(const ompl::base::SpaceInformationPtr &si)
+      : ompl::base::PathLengthOptimizationObjective(si)
+    {
+        setDescription("Path length, rejection-sampled informed set");
+    }
+
+    ompl::base::InformedSamplerPtr RejectionPathLengthObjective::allocInformedStateSampler(
+        const ompl::base::ProblemDefinitionPtr &probDefn, unsigned int maxNumberCalls) const
+    {
+        return std::make_shared<ompl::base::RejectionInfSampler>(probDefn, maxNumberCalls);
+    }
+}  // namespace twinmcs

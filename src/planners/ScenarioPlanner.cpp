@@ -1,0 +1,142 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include <twinmcs/planners/RejectionPathLengthObjective.h>
+#include <twinmcs/planners/ScenarioPlanner.h>
+#include <twinmcs/planners/ScenarioSetup.h>
+
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/geometric/PathSimplifier.h>
+#include <ompl/util/Exception.h>
+#include <ompl/util/RandomNumbers.h>
+#include <ompl/util/Time.h>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+namespace twinmcs
+{
+    namespace
+    {
+        Plan failedPlan(const Scenario &scenario, const PlanRequest &request, PlanStatus status, std::string message)
+        {
+            Plan plan;
+            plan.scenario = scenario.name();
+            plan.planner = request.planner;
+            plan.seed = request.seed;
+            plan.status = status;
+            plan.message = std::move(message);
+            return plan;
+        }
+
+        void applyParams(ompl::base::Planner &planner, const PlanRequest &request)
+        {
+            ompl::base::ParamSet &params = planner.params();
+            for (const auto &[key, value] : request.params)
+            {
+                if (!params.hasParam(key))
+                {
+                    std::vector<std::string> names;
+                    params.getParamNames(names);
+                    std::string known;
+                    for (const auto &n : names)
+                        known += (known.empty() ? "" : ", ") + n;
+                    throw ompl::Exception("planScenario", "planner '" + request.planner + "' has no parameter '" + key +
+                                                              "'; its parameters: " + known);
+                }
+                if (!params.setParam(key, value))
+                    throw ompl::Exception("planScenario", "planner '" + request.planner + "' refused " + key + "=" +
+                                                              value);
+            }
+        }
+
+        std::uint_fast32_t omplSeed(std::uint64_t seed)
+        {
+            const auto folded = static_cast<std::uint_fast32_t>(seed ^ (seed >> 32));
+            return folded == 0 ? 0x5eed : folded;
+        }
+
+        PlanStatus statusOf(const ompl::base::PlannerStatus &status)
+        {
+            switch (status.operator ompl::base::PlannerStatus::StatusType())
+            {
+                case ompl::base::PlannerStatus::EXACT_SOLUTION:
+                    return PlanStatus::Exact;
+                case ompl::base::PlannerStatus::APPROXIMATE_SOLUTION:
+                    return PlanStatus::Approximate;
+                case ompl::base::PlannerStatus::TIMEOUT:
+                    return PlanStatus::Timeout;
+                case ompl::base::PlannerStatus::INVALID_START:
+                    return PlanStatus::InvalidStart;
+                case ompl::base::PlannerStatus::INVALID_GOAL:
+                    return PlanStatus::InvalidGoal;
+                default:
+                    return PlanStatus::Error;
+            }
+        }
+    }  // namespace
+
+    Plan planScenario(const Scenario &scenario, const PlanRequest &request, const PlannerRegistry &registry)
+    {
+        if (!std::isfinite(request.timeLimit) || request.timeLimit <= 0.0)
+            throw ompl::Exception("planScenario", "time limit must be finite and positive, got " +
+                                                      std::to_string(request.timeLimit));
+        const PlannerInfo &info = registry.find(request.planner);
+        ompl::RNG::setSeed(omplSeed(request.seed));
+
+        const ompl::time::point started = ompl::time::now();
+        const ScenarioSetup setup(scenario);
+        const ompl::base::SpaceInformationPtr &si = setup.spaceInformation();
+        ompl::base::PlannerPtr planner = info.make(si);
+        applyParams(*planner, request);
+        if (scenario.hasMovingObstacles())
+            return failedPlan(scenario, request, PlanStatus::Error,
+                              "scenario '" + scenario.name() + "' has moving obstacles; planner '" + request.planner +
+                                  "' plans in static worlds only");
+
+        ompl::base::ProblemDefinitionPtr pdef = setup.makeProblemDefinition();
+        pdef->setOptimizationObjective(std::make_shared<RejectionPathLengthObjective>(si));
+        planner->setProblemDefinition(pdef);
+        planner->setup();
+
+        ompl::base::PlannerTerminationCondition ptc = ompl::base::timedPlannerTerminationCondition(request.timeLimit);
+        if (request.maxIterations > 0)
+        {
+            // Counts evaluations of the condition, which planners make once per iteration.
+            auto calls = std::make_shared<unsigned long>(0);
+            const unsigned long budget = request.maxIterations;
+            ptc = ompl::base::plannerOrTerminationCondition(
+                ptc, ompl::base::PlannerTerminationCondition([calls, budget] { return ++*calls > budget; }));
+        }
+        const ompl::base::PlannerStatus solved = planner->solve(ptc);
+
+        Plan plan = failedPlan(scenario, request, statusOf(solved), "");
+        const bool hasPath = (plan.status == PlanStatus::Exact || plan.status == PlanStatus::Approximate) &&
+                             pdef->getSolutionPath() != nullptr;
+        if (!hasPath)
+        {
+            if (plan.status == PlanStatus::Exact || plan.status == PlanStatus::Approximate)
+                plan.status = PlanStatus::Error;
+            plan.message = std::string("planner '") + request.planner + "' returned " + solved.asString();
+        }
+        else
+        {
+            auto &path = static_cast<ompl::geometric::PathGeometric &>(*pdef->getSolutionPath());
+            if (request.simplify && !info.optimizing)
+            {
+                ompl::geometric::PathGeometric simplified(path);
+                const double left = request.timeLimit - ompl::time::seconds(ompl::time::now() - started);
+                ompl::geometric::PathSimplifier simplifier(si, pdef->getGoal());
+                simplifier.simplify(simplified, std::max(left, 0.0));
+                // Every segment is certified again; a simplification that fails the check is not used.
+                if (simplified.check())
+                    path = simplified;
+            }
+            plan.pairs = setup.toPlanPairs(path);
+            if (plan.status == PlanStatus::Exact && !setup.reachesGoal(path.getStates().back()))
+                plan.status = PlanStatus::Approximate;
+            setup.addMetrics(plan);
+        }
+        plan.planningTime = ompl::time::seconds(ompl::time::now() - started);
+        return plan;
+    }
+}  // namespace twinmcs

@@ -1,0 +1,160 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include <twinmcs/metrics/PathMetrics.h>
+#include <twinmcs/planners/ScenarioSetup.h>
+#include <twinmcs/state_spaces/MultiPairStateSpace.h>
+#include <twinmcs/state_spaces/StickPairStateSpace.h>
+#include <twinmcs/validity/CertifiedMotionValidator.h>
+#include <twinmcs/validity/PairValidityChecker.h>
+
+#include <ompl/base/goals/GoalState.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace twinmcs
+{
+    namespace
+    {
+        ompl::base::StateSpacePtr makeSpace(const Scenario &scenario, const CollisionWorld &world)
+        {
+            const StickSpec &stick = scenario.stick();
+            const double reach = world.pairGeometry().reach(stick.maxSeparation());
+            const WorldBounds &b = scenario.bounds();
+            if (scenario.pairs().size() == 1)
+            {
+                auto space = std::make_shared<StickPairStateSpace>(stick.length(), stick.tolerance(), reach);
+                space->setCenterBounds(b.xmin(), b.ymin(), b.xmax(), b.ymax());
+                return space;
+            }
+            auto space = std::make_shared<MultiPairStateSpace>(static_cast<unsigned int>(scenario.pairs().size()),
+                                                               stick.length(), stick.tolerance(), reach);
+            space->setCenterBounds(b.xmin(), b.ymin(), b.xmax(), b.ymax());
+            return space;
+        }
+
+        // Time (s) for one pair to move from a to b without any robot centre exceeding maxSpeed: a robot
+        // centre's velocity is dc/dt +- (ds/dt / 2) axis +- (s / 2) (dheading/dt) normal, so its speed is at
+        // most |dc|/T + sqrt((s_max dheading / 2)^2 + (ds / 2)^2) / T.
+        double segmentDuration(const PairPose &a, const PairPose &b, double maxSpeed)
+        {
+            const double turn = std::abs(PairTrajectory::headingDelta(a.heading, b.heading));
+            const double sMax = std::max(a.separation, b.separation);
+            const double rigid = std::hypot(0.5 * sMax * turn, 0.5 * (b.separation - a.separation));
+            return ((b.center - a.center).norm() + rigid) / maxSpeed;
+        }
+    }  // namespace
+
+    ScenarioSetup::ScenarioSetup(const Scenario &scenario)
+      : scenario_(scenario)
+      , world_(std::make_shared<CollisionWorld>(scenario.bounds(), scenario.obstacles(),
+                                                PairGeometry(scenario.robot().radius(), scenario.stick().width())))
+      , space_(makeSpace(scenario_, *world_))
+      , si_(std::make_shared<ompl::base::SpaceInformation>(space_))
+      , view_(space_)
+    {
+        si_->setStateValidityChecker(std::make_shared<PairValidityChecker>(si_, world_));
+        si_->setMotionValidator(std::make_shared<CertifiedMotionValidator>(si_));
+        si_->setup();
+    }
+
+    ompl::base::State *ScenarioSetup::allocStartState() const
+    {
+        ompl::base::State *state = si_->allocState();
+        PairStateView::Poses poses;
+        for (std::size_t k = 0; k < scenario_.pairs().size(); ++k)
+            poses[k] = PairPose::fromPlacement(scenario_.pairs()[k].start());
+        view_.write(poses, state);
+        return state;
+    }
+
+    ompl::base::State *ScenarioSetup::allocGoalState() const
+    {
+        ompl::base::State *state = si_->allocState();
+        PairStateView::Poses poses;
+        for (std::size_t k = 0; k < scenario_.pairs().size(); ++k)
+            poses[k] = PairPose::fromPlacement(scenario_.pairs()[k].goal());
+        view_.write(poses, state);
+        return state;
+    }
+
+    ompl::base::ProblemDefinitionPtr ScenarioSetup::makeProblemDefinition() const
+    {
+        auto pdef = std::make_shared<ompl::base::ProblemDefinition>(si_);
+        ompl::base::State *start = allocStartState();
+        ompl::base::State *goalState = allocGoalState();
+        pdef->addStartState(start);
+        auto goal = std::make_shared<ompl::base::GoalState>(si_);
+        goal->setState(goalState);
+        goal->setThreshold(scenario_.goalTolerance());
+        pdef->setGoal(goal);
+        si_->freeState(start);
+        si_->freeState(goalState);
+        return pdef;
+    }
+
+    bool ScenarioSetup::reachesGoal(const ompl::base::State *state) const
+    {
+        PairStateView::Poses poses;
+        view_.read(state, poses);
+        for (std::size_t k = 0; k < scenario_.pairs().size(); ++k)
+        {
+            const PairPlacement &goal = scenario_.pairs()[k].goal();
+            if ((poses[k].robotI() - goal.i).norm() > scenario_.goalTolerance() ||
+                (poses[k].robotJ() - goal.j).norm() > scenario_.goalTolerance())
+                return false;
+        }
+        return true;
+    }
+
+    std::vector<PlanPair> ScenarioSetup::toPlanPairs(const ompl::geometric::PathGeometric &path) const
+    {
+        const std::size_t n = scenario_.pairs().size();
+        std::vector<PlanPair> pairs(n);
+        for (std::size_t k = 0; k < n; ++k)
+            pairs[k].name = scenario_.pairs()[k].name();
+        const double maxSpeed = scenario_.robot().maxSpeed();
+        PairStateView::Poses previous, current;
+        double t = 0.0;
+        for (std::size_t s = 0; s < path.getStateCount(); ++s)
+        {
+            view_.read(path.getState(s), current);
+            if (s > 0)
+            {
+                double duration = 0.0;
+                for (std::size_t k = 0; k < n; ++k)
+                    duration = std::max(duration, segmentDuration(previous[k], current[k], maxSpeed));
+                if (duration <= 0.0)
+                    continue;
+                t += duration;
+            }
+            for (std::size_t k = 0; k < n; ++k)
+            {
+                const Vec2 i = current[k].robotI(), j = current[k].robotJ();
+                pairs[k].waypoints.push_back({t, i.x(), i.y(), j.x(), j.y()});
+            }
+            previous = current;
+        }
+        return pairs;
+    }
+
+    void ScenarioSetup::addMetrics(Plan &plan) const
+    {
+        for (const PlanPair &pair : plan.pairs)
+        {
+            const auto spec = std::find_if(scenario_.pairs().begin(), scenario_.pairs().end(),
+                                           [&](const PairSpec &p) { return p.name() == pair.name; });
+            if (spec == scenario_.pairs().end() || pair.waypoints.empty())
+                continue;
+            const PairMetrics m = computePairMetrics(PairTrajectory(pair.waypoints),
+                                                     PairPose::fromPlacement(spec->goal()).center);
+            plan.metrics[pair.name] = {{"path_length", m.pathLength},
+                                       {"steps", static_cast<double>(m.steps)},
+                                       {"turns", static_cast<double>(m.turns)},
+                                       {"turns_10", static_cast<double>(m.turns10)},
+                                       {"turns_15", static_cast<double>(m.turns15)},
+                                       {"deviation", m.deviation},
+                                       {"mean_perpendicular_deviation", m.meanPerpendicularDeviation},
+                                       {"performance", m.performance}};
+        }
+    }
+}  // namespace twinmcs
