@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: BSD-3-Clause
 twinmcs_add_component(io
-  SOURCES ScenarioLoader.cpp PlanJson.cpp
+  SOURCES ScenarioError.cpp ScenarioLoader.cpp YamlDocument.cpp PolygonCheck.cpp PlanJson.cpp
   PUBLIC_DEPS twinmcs_model
-  PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json)
+  PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json Boost::headers)

@@ -260,8 +260,9 @@ namespace twinmcs
             {
                 return Json::parse(text, callback);
             }
-            catch (const Json::parse_error &e)
+            catch (const Json::exception &e)
             {
+                // parse_error, or out_of_range for a number too large for a double (1e999).
                 std::string what = e.what();
                 const std::size_t end = what.find("] ");
                 if (what.rfind("[json.exception", 0) == 0 && end != std::string::npos)
@@ -307,42 +308,53 @@ namespace twinmcs
     std::string writePlanJson(const Plan &plan)
     {
         checkContent(plan, kWriterSource);
-        Json root = Json::object();
-        root["format"] = plan.format;
-        root["scenario"] = plan.scenario;
-        root["planner"] = plan.planner;
-        root["seed"] = plan.seed;
-        root["status"] = toString(plan.status);
-        root["planning_time"] = plan.planningTime;
+        // Written by hand around nlohmann's scalar output (shortest text that reads back bit-exactly), so
+        // that each waypoint and each pair's metrics take one line, as in FORMATS.md.
+        std::string out = "{\n";
+        out += "  \"format\": " + Json(plan.format).dump() + ",\n";
+        out += "  \"scenario\": " + Json(plan.scenario).dump() + ",\n";
+        out += "  \"planner\": " + Json(plan.planner).dump() + ",\n";
+        out += "  \"seed\": " + Json(plan.seed).dump() + ",\n";
+        out += "  \"status\": " + Json(toString(plan.status)).dump() + ",\n";
+        out += "  \"planning_time\": " + Json(plan.planningTime).dump() + ",\n";
         if (!plan.message.empty())
-            root["message"] = plan.message;
-        Json pairs = Json::array();
-        for (const PlanPair &pair : plan.pairs)
+            out += "  \"message\": " + Json(plan.message).dump() + ",\n";
+        out += "  \"pairs\": [";
+        for (std::size_t p = 0; p < plan.pairs.size(); ++p)
         {
-            Json waypoints = Json::array();
-            for (const Waypoint &w : pair.waypoints)
-                waypoints.push_back(Json(w));
-            Json entry = Json::object();
-            entry["name"] = pair.name;
-            entry["waypoints"] = std::move(waypoints);
-            pairs.push_back(std::move(entry));
+            const PlanPair &pair = plan.pairs[p];
+            out += p == 0 ? "\n" : ",\n";
+            out += "    {\"name\": " + Json(pair.name).dump() + ", \"waypoints\": [";
+            for (std::size_t k = 0; k < pair.waypoints.size(); ++k)
+            {
+                out += k == 0 ? "\n      [" : ",\n      [";
+                for (std::size_t c = 0; c < pair.waypoints[k].size(); ++c)
+                    out += (c == 0 ? "" : ", ") + Json(pair.waypoints[k][c]).dump();
+                out += "]";
+            }
+            out += "\n    ]}";
         }
-        root["pairs"] = std::move(pairs);
-        Json metrics = Json::object();
+        out += plan.pairs.empty() ? "],\n" : "\n  ],\n";
+        out += "  \"metrics\": {";
+        bool firstPair = true;
         for (const auto &[name, values] : plan.metrics)
         {
-            Json entry = Json::object();
+            out += firstPair ? "\n    " : ",\n    ";
+            firstPair = false;
+            out += Json(name).dump() + ": {";
+            bool firstValue = true;
             for (const auto &[key, value] : values)
             {
-                if (isIntegralMetric(value))
-                    entry[key] = static_cast<std::int64_t>(value);
-                else
-                    entry[key] = value;
+                out += firstValue ? "" : ", ";
+                firstValue = false;
+                const Json number = isIntegralMetric(value) ? Json(static_cast<std::int64_t>(value)) : Json(value);
+                out += Json(key).dump() + ": " + number.dump();
             }
-            metrics[name] = std::move(entry);
+            out += "}";
         }
-        root["metrics"] = std::move(metrics);
-        return root.dump(2) + "\n";
+        out += plan.metrics.empty() ? "}\n" : "\n  }\n";
+        out += "}\n";
+        return out;
     }
 
     void writePlanFile(const Plan &plan, const std::string &path)

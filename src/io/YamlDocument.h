@@ -1,0 +1,46 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace twinmcs
+{
+    /**
+     * One node of a parsed YAML document (private to the io component). Aliased nodes are shared, never
+     * copied, and an alias can only name a finished node, so the document is a finite DAG, never cyclic.
+     */
+    struct YamlValue
+    {
+        /** The node kinds. */
+        enum class Kind
+        {
+            Null,
+            Scalar,
+            Sequence,
+            Map
+        };
+
+        Kind kind{Kind::Null};
+        /** The scalar's text (Scalar only). */
+        std::string scalar;
+        /** yaml-cpp's tag: "?" for a plain scalar, "!" for a quoted one, else the resolved explicit tag. */
+        std::string tag;
+        /** Sequence items, or a mapping's keys and values alternating (key 0, value 0, key 1, ...). */
+        std::vector<std::shared_ptr<const YamlValue>> items;
+        /** Line of the node in the text, 1-based. */
+        std::size_t line{0};
+    };
+
+    /**
+     * Screens `text` (size, encoding, nesting depth, flow collection length) before any YAML parser sees
+     * it, then parses its one document into a YamlValue tree, counting alias expansion.
+     *
+     * @param text the whole file; @param sourceName the file name for messages.
+     * @throws ScenarioError with an empty key path if the text is too large, not UTF-8 text, nested too
+     *         deeply, not YAML, empty, more than one document, or too large once aliases are expanded.
+     */
+    std::shared_ptr<const YamlValue> parseYamlDocument(const std::string &text, const std::string &sourceName);
+}  // namespace twinmcs

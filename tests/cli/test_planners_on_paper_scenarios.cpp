@@ -1,0 +1,47 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Every registered planner, on every shipped paper scenario with a fixed seed, returns a plan that the
+// independent `twinmcs validate` accepts.
+#define BOOST_TEST_MODULE planners_on_paper_scenarios
+#include <boost/test/unit_test.hpp>
+
+#include "CliRunner.h"
+
+#include <twinmcs/io/PlanJson.h>
+#include <twinmcs/planners/PlannerRegistry.h>
+
+#include <boost/filesystem.hpp>
+
+#include <string>
+#include <vector>
+
+using namespace twinmcs;
+
+BOOST_AUTO_TEST_CASE(every_planner_every_paper_scenario_validates)
+{
+    const CliRunner cli;
+    const auto dir = boost::filesystem::temp_directory_path() / "twinmcs-planner-tests";
+    boost::filesystem::create_directories(dir);
+    std::vector<std::string> scenarios;
+    for (const auto &entry : boost::filesystem::directory_iterator("scenarios"))
+        if (entry.path().filename().string().rfind("paper-static-", 0) == 0)
+            scenarios.push_back(entry.path().string());
+    BOOST_TEST_REQUIRE(scenarios.size() >= 4u);
+    for (const PlannerInfo &info : PlannerRegistry::builtIn().planners())
+        for (const std::string &scenario : scenarios)
+        {
+            const std::string name = info.name + "-" + boost::filesystem::path(scenario).stem().string();
+            const std::string out = (dir / (name + ".json")).string();
+            const std::string log = (dir / (name + ".log")).string();
+            // Anytime planners get a short time limit: they use all of it.
+            const std::string limit = info.optimizing ? "2" : "20";
+            const int code = cli.run("plan " + scenario + " --planner " + info.name + " --seed 7 --time-limit " +
+                                         limit + " --out " + out,
+                                     log);
+            BOOST_TEST(code == 0, name << " exit " << code << ": " << CliRunner::slurp(log));
+            if (code != 0)
+                continue;
+            const Plan plan = readPlanFile(out);
+            BOOST_TEST(plan.pairs.size() == 2u, name);
+            BOOST_TEST(cli.run("validate " + scenario + " " + out, log) == 0, name << ": " << CliRunner::slurp(log));
+        }
+}
