@@ -22,4 +22,6 @@ namespace twinmcs
     int runValidateCommand(const std::vector<std::string> &args);
     /** `twinmcs planners`. */
     int runPlannersCommand(const std::vector<std::string> &args);
+    /** `twinmcs render SCENARIO [--plan PLAN.json] --out FILE [--scale S]`. */
+    int runRenderCommand(const std::vector<std::string> &args);
 }  // namespace twinmcs

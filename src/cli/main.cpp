@@ -15,6 +15,7 @@ namespace
         "       [--no-simplify] [--iterations N]\n"
         "  validate SCENARIO PLAN.json\n"
         "  planners\n"
+        "  render SCENARIO [--plan PLAN.json] --out FILE.png|FILE.svg [--scale S] [--time T]\n"
         "Run 'twinmcs <command> --help' for the options of a command.\n";
 }  // namespace
 
@@ -33,6 +34,8 @@ int main(int argc, char **argv)
         return twinmcs::runValidateCommand(args);
     if (command == "planners")
         return twinmcs::runPlannersCommand(args);
+    if (command == "render")
+        return twinmcs::runRenderCommand(args);
     if (command == "--help" || command == "-h" || command == "help")
     {
         std::cout << kUsage;

@@ -92,8 +92,9 @@ namespace twinmcs
         // Exact distance between two pairs with discs of radius r.
         double shapeDistance(const PairShape &a, const PairShape &b, double r)
         {
-            double d = std::min(std::min(discDiscDistance(a.discI, r, b.discI, r), discDiscDistance(a.discI, r, b.discJ, r)),
-                                std::min(discDiscDistance(a.discJ, r, b.discI, r), discDiscDistance(a.discJ, r, b.discJ, r)));
+            double d = std::min(discDiscDistance(a.discI, r, b.discI, r), discDiscDistance(a.discI, r, b.discJ, r));
+            d = std::min(d, discDiscDistance(a.discJ, r, b.discI, r));
+            d = std::min(d, discDiscDistance(a.discJ, r, b.discJ, r));
             const std::size_t n = a.stick.size();
             d = std::min(d, std::min(discConvexDistance(a.discI, r, b.stick.data(), n),
                                      discConvexDistance(a.discJ, r, b.stick.data(), n)));

@@ -10,7 +10,8 @@
 
 namespace twinmcs
 {
-    PairGeometry::PairGeometry(double robotRadius, double stickWidth) : robotRadius_(robotRadius), stickWidth_(stickWidth)
+    PairGeometry::PairGeometry(double robotRadius, double stickWidth)
+      : robotRadius_(robotRadius), stickWidth_(stickWidth)
     {
         if (!std::isfinite(robotRadius) || !(robotRadius > 0.0))
         {

@@ -50,6 +50,12 @@ namespace twinmcs
             return value.type_name();
         }
 
+        // A JSON string; invalid UTF-8 is replaced by U+FFFD rather than refused.
+        std::string quoted(const std::string &text)
+        {
+            return Json(text).dump(-1, ' ', false, Json::error_handler_t::replace);
+        }
+
         bool isIntegralMetric(double value)
         {
             return std::isfinite(value) && std::floor(value) == value && std::abs(value) < kExactIntegerLimit &&
@@ -311,20 +317,20 @@ namespace twinmcs
         // Written by hand around nlohmann's scalar output (shortest text that reads back bit-exactly), so
         // that each waypoint and each pair's metrics take one line, as in FORMATS.md.
         std::string out = "{\n";
-        out += "  \"format\": " + Json(plan.format).dump() + ",\n";
-        out += "  \"scenario\": " + Json(plan.scenario).dump() + ",\n";
-        out += "  \"planner\": " + Json(plan.planner).dump() + ",\n";
+        out += "  \"format\": " + quoted(plan.format) + ",\n";
+        out += "  \"scenario\": " + quoted(plan.scenario) + ",\n";
+        out += "  \"planner\": " + quoted(plan.planner) + ",\n";
         out += "  \"seed\": " + Json(plan.seed).dump() + ",\n";
-        out += "  \"status\": " + Json(toString(plan.status)).dump() + ",\n";
+        out += "  \"status\": " + quoted(toString(plan.status)) + ",\n";
         out += "  \"planning_time\": " + Json(plan.planningTime).dump() + ",\n";
         if (!plan.message.empty())
-            out += "  \"message\": " + Json(plan.message).dump() + ",\n";
+            out += "  \"message\": " + quoted(plan.message) + ",\n";
         out += "  \"pairs\": [";
         for (std::size_t p = 0; p < plan.pairs.size(); ++p)
         {
             const PlanPair &pair = plan.pairs[p];
             out += p == 0 ? "\n" : ",\n";
-            out += "    {\"name\": " + Json(pair.name).dump() + ", \"waypoints\": [";
+            out += "    {\"name\": " + quoted(pair.name) + ", \"waypoints\": [";
             for (std::size_t k = 0; k < pair.waypoints.size(); ++k)
             {
                 out += k == 0 ? "\n      [" : ",\n      [";
@@ -341,14 +347,14 @@ namespace twinmcs
         {
             out += firstPair ? "\n    " : ",\n    ";
             firstPair = false;
-            out += Json(name).dump() + ": {";
+            out += quoted(name) + ": {";
             bool firstValue = true;
             for (const auto &[key, value] : values)
             {
                 out += firstValue ? "" : ", ";
                 firstValue = false;
                 const Json number = isIntegralMetric(value) ? Json(static_cast<std::int64_t>(value)) : Json(value);
-                out += Json(key).dump() + ": " + number.dump();
+                out += quoted(key) + ": " + number.dump();
             }
             out += "}";
         }

@@ -56,7 +56,8 @@ namespace twinmcs
                 case Kind::Null:
                     return "null";
                 case Kind::Scalar:
-                    return (value.tag == "?" ? "'" : "the quoted string '") + truncated(value.scalar) + "'";
+                    return (value.style == YamlValue::Style::Quoted ? "the quoted string '" : "'") +
+                           truncated(value.scalar) + "'";
                 case Kind::Sequence:
                     return "a sequence of " + plural(value.items.size(), "item");
                 case Kind::Map:
@@ -127,11 +128,6 @@ namespace twinmcs
                     return false;
             }
             return k == text.size();
-        }
-
-        bool isNumberTag(const std::string &tag)
-        {
-            return tag == "?" || tag == "tag:yaml.org,2002:float" || tag == "tag:yaml.org,2002:int";
         }
 
         /** A mapping's entries, checked against the keys allowed at its place. */
@@ -267,7 +263,7 @@ namespace twinmcs
             {
                 if (value.kind != Kind::Scalar)
                     fail(path, "expected a number, got " + describe(value));
-                if (!isNumberTag(value.tag))
+                if (value.style != YamlValue::Style::Plain && value.style != YamlValue::Style::NumberTag)
                     fail(path, "expected a number, got " + describe(value));
                 if (isNonFiniteSpelling(value.scalar))
                     fail(path, "must be finite, got " + value.scalar);

@@ -328,15 +328,15 @@ namespace twinmcs
                 auto value = std::make_shared<YamlValue>();
                 value->kind = YamlValue::Kind::Scalar;
                 value->scalar = text;
-                value->tag = tag;
+                value->style = styleOf(tag);
                 value->line = lineOf(mark);
                 leaf(mark, std::move(value), anchor);
             }
 
-            void OnSequenceStart(const YAML::Mark &mark, const std::string &tag, YAML::anchor_t anchor,
+            void OnSequenceStart(const YAML::Mark &mark, const std::string &, YAML::anchor_t anchor,
                                  YAML::EmitterStyle::value) override
             {
-                open(mark, YamlValue::Kind::Sequence, tag, anchor);
+                open(mark, YamlValue::Kind::Sequence, anchor);
             }
 
             void OnSequenceEnd() override
@@ -344,10 +344,10 @@ namespace twinmcs
                 close();
             }
 
-            void OnMapStart(const YAML::Mark &mark, const std::string &tag, YAML::anchor_t anchor,
+            void OnMapStart(const YAML::Mark &mark, const std::string &, YAML::anchor_t anchor,
                             YAML::EmitterStyle::value) override
             {
-                open(mark, YamlValue::Kind::Map, tag, anchor);
+                open(mark, YamlValue::Kind::Map, anchor);
             }
 
             void OnMapEnd() override
@@ -367,6 +367,18 @@ namespace twinmcs
                 std::shared_ptr<const YamlValue> value;
                 std::size_t size;
             };
+
+            // yaml-cpp reports "?" for a plain scalar, "!" for a quoted one, else the resolved explicit tag.
+            static YamlValue::Style styleOf(const std::string &tag)
+            {
+                if (tag == "?")
+                    return YamlValue::Style::Plain;
+                if (tag == "!")
+                    return YamlValue::Style::Quoted;
+                if (tag == "tag:yaml.org,2002:int" || tag == "tag:yaml.org,2002:float")
+                    return YamlValue::Style::NumberTag;
+                return YamlValue::Style::OtherTag;
+            }
 
             static std::size_t lineOf(const YAML::Mark &mark)
             {
@@ -396,12 +408,11 @@ namespace twinmcs
                 attach(std::move(value));
             }
 
-            void open(const YAML::Mark &mark, YamlValue::Kind kind, const std::string &tag, YAML::anchor_t anchor)
+            void open(const YAML::Mark &mark, YamlValue::Kind kind, YAML::anchor_t anchor)
             {
                 count(mark, 1);
                 auto value = std::make_shared<YamlValue>();
                 value->kind = kind;
-                value->tag = tag;
                 value->line = lineOf(mark);
                 stack_.push_back({std::move(value), anchor, nodes_ - 1});
             }

@@ -23,11 +23,19 @@ namespace twinmcs
             Map
         };
 
-        Kind kind{Kind::Null};
         /** The scalar's text (Scalar only). */
         std::string scalar;
-        /** yaml-cpp's tag: "?" for a plain scalar, "!" for a quoted one, else the resolved explicit tag. */
-        std::string tag;
+        /** How a scalar was written. */
+        enum class Style : unsigned char
+        {
+            Plain,      // no quotes, no tag
+            Quoted,     // single or double quotes, no tag
+            NumberTag,  // an explicit !!int or !!float tag
+            OtherTag    // any other explicit tag
+        };
+
+        Kind kind{Kind::Null};
+        Style style{Style::Plain};
         /** Sequence items, or a mapping's keys and values alternating (key 0, value 0, key 1, ...). */
         std::vector<std::shared_ptr<const YamlValue>> items;
         /** Line of the node in the text, 1-based. */

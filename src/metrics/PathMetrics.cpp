@@ -93,7 +93,8 @@ namespace twinmcs
         Vec2 previous = Vec2::Zero();
         for (std::size_t k = 0; k + 1 < waypoints.size(); ++k)
         {
-            const Vec2 move = PairTrajectory::poseOf(waypoints[k + 1]).center - PairTrajectory::poseOf(waypoints[k]).center;
+            const Vec2 move =
+                PairTrajectory::poseOf(waypoints[k + 1]).center - PairTrajectory::poseOf(waypoints[k]).center;
             if (move.norm() < kStill)
             {
                 continue;

@@ -15,10 +15,12 @@ namespace twinmcs
     {
         constexpr double kPi = boost::math::constants::pi<double>();
 
+        // Into [-pi, pi), the range of ompl::base::SO2StateSpace, so that headingDelta() takes the same arc
+        // as OMPL's interpolation even for a difference of exactly pi.
         double wrapAngle(double a)
         {
             a = std::remainder(a, 2.0 * kPi);
-            return a <= -kPi ? a + 2.0 * kPi : a;
+            return a >= kPi ? a - 2.0 * kPi : a;
         }
     }  // namespace
 

@@ -10,7 +10,7 @@ namespace twinmcs
     RejectionPathLengthObjective::RejectionPathLengthObjective(const ompl::base::SpaceInformationPtr &si)
       : ompl::base::PathLengthOptimizationObjective(si)
     {
-        setDescription("Path length, rejection-sampled informed set");
+        description_ = "Path Length (rejection-sampled informed set)";
     }
 
     ompl::base::InformedSamplerPtr RejectionPathLengthObjective::allocInformedStateSampler(

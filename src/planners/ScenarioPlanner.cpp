@@ -94,7 +94,12 @@ namespace twinmcs
                                   "' plans in static worlds only");
 
         ompl::base::ProblemDefinitionPtr pdef = setup.makeProblemDefinition();
-        pdef->setOptimizationObjective(std::make_shared<RejectionPathLengthObjective>(si));
+        auto objective = std::make_shared<RejectionPathLengthObjective>(si);
+        // A non-optimising planner stops at its first path (PRM would otherwise roadmap until the time limit);
+        // an optimising one keeps improving until its budget ends.
+        if (!info.optimizing)
+            objective->setCostThreshold(objective->infiniteCost());
+        pdef->setOptimizationObjective(objective);
         planner->setProblemDefinition(pdef);
         planner->setup();
 

@@ -1,1 +1,5 @@
 # SPDX-License-Identifier: BSD-3-Clause
+twinmcs_add_component(render
+  SOURCES Renderer.cpp AtomicFile.cpp
+  PUBLIC_DEPS twinmcs_model
+  PRIVATE_DEPS PkgConfig::Cairo)

@@ -46,6 +46,7 @@ namespace twinmcs
                        0.5 * std::abs(to[k].separation - from[k].separation);
 
         double u = 0.0;
+        double certified = 0.0;  // the last fraction whose clearances were all above the margin
         for (unsigned int step = 0; step < maxSteps_; ++step)
         {
             for (std::size_t k = 0; k < n; ++k)
@@ -58,14 +59,14 @@ namespace twinmcs
                 const double needed = margin + bound[k] * remaining;
                 const double c = world.clearance(at[k], 0.0, 2.0 * needed + margin);
                 if (c <= margin)
-                    return u;
+                    return certified;
                 if (bound[k] > 0.0)
                     advance = std::min(advance, (c - margin) / bound[k]);
                 for (std::size_t m = k + 1; m < n; ++m)
                 {
                     const double cp = world.pairClearance(at[k], at[m]);
                     if (cp <= margin)
-                        return u;
+                        return certified;
                     const double relative = bound[k] + bound[m];
                     if (relative > 0.0)
                         advance = std::min(advance, (cp - margin) / relative);
@@ -73,9 +74,10 @@ namespace twinmcs
             }
             if (advance >= remaining)
                 return 1.0;
+            certified = u;
             u += advance;
         }
-        return u;
+        return certified;
     }
 
     bool CertifiedMotionValidator::checkMotion(const ompl::base::State *s1, const ompl::base::State *s2) const

@@ -1,0 +1,586 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include <twinmcs/validity/PlanValidator.h>
+
+#include <twinmcs/collision/ConvexDecomposition.h>
+#include <twinmcs/model/PairTrajectory.h>
+
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/convex.h>
+#include <fcl/geometry/shape/cylinder.h>
+#include <fcl/narrowphase/collision.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <optional>
+#include <sstream>
+#include <utility>
+
+namespace twinmcs
+{
+    namespace
+    {
+        constexpr const char *kFormat = "twinmcs-plan/1";
+        // The bisection stops when the growth delta falls below this, px.
+        constexpr double kResolution = 1e-5;
+        // Added to every grown shape: FCL's boolean answer is not reliable at exact contact, px.
+        constexpr double kContactPadding = 1e-6;
+        // How far a plan's first waypoint may be from the scenario start, px.
+        constexpr double kStartTolerance = 1e-6;
+        // Rounding slack on the centre distance and goal checks, px.
+        constexpr double kRoundingSlack = 1e-9;
+        // Relative slack on the speed limit.
+        constexpr double kSpeedSlack = 1e-9;
+        // Every shape is a prism over z in [-1, 1], px.
+        constexpr double kSlabHeight = 2.0;
+
+        std::string num(double value)
+        {
+            std::ostringstream shorter;
+            shorter.precision(6);
+            shorter << value;
+            if (std::stod(shorter.str()) == value)
+                return shorter.str();
+            std::ostringstream full;
+            full.precision(17);
+            full << value;
+            return full.str();
+        }
+
+        std::string point(const Vec2 &p)
+        {
+            return "[" + num(p.x()) + ", " + num(p.y()) + "]";
+        }
+
+        std::string quoted(const std::string &text)
+        {
+            return "\"" + text + "\"";
+        }
+
+        /** An axis-aligned box in the plane, px. */
+        struct Box2
+        {
+            Vec2 min;
+            Vec2 max;
+
+            /** True if the closed boxes share a point. */
+            bool meets(const Box2 &other) const
+            {
+                return min.x() <= other.max.x() && other.min.x() <= max.x() && min.y() <= other.max.y() &&
+                       other.min.y() <= max.y();
+            }
+
+            Box2 shifted(const Vec2 &by) const
+            {
+                return {min + by, max + by};
+            }
+        };
+
+        Box2 boxAround(const std::vector<Vec2> &points)
+        {
+            Box2 box{points.front(), points.front()};
+            for (const Vec2 &p : points)
+            {
+                box.min = box.min.cwiseMin(p);
+                box.max = box.max.cwiseMax(p);
+            }
+            return box;
+        }
+
+        fcl::Transform3d planarTransform(const Vec2 &position, double angle)
+        {
+            fcl::Transform3d tf = fcl::Transform3d::Identity();
+            tf.linear() = Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+            tf.translation() = Eigen::Vector3d(position.x(), position.y(), 0.0);
+            return tf;
+        }
+
+        bool collide(const fcl::CollisionGeometryd &a, const fcl::Transform3d &ta, const fcl::CollisionGeometryd &b,
+                     const fcl::Transform3d &tb)
+        {
+            fcl::CollisionRequestd request;
+            fcl::CollisionResultd result;
+            return fcl::collide(&a, ta, &b, tb, request, result) > 0;
+        }
+
+        /** A convex polygon (counter-clockwise, px) as an FCL prism, its vertices relative to `origin`. */
+        std::shared_ptr<const fcl::CollisionGeometryd> prism(const std::vector<Vec2> &polygon, const Vec2 &origin)
+        {
+            const int n = static_cast<int>(polygon.size());
+            auto vertices = std::make_shared<std::vector<fcl::Vector3d>>();
+            for (double z : {-0.5 * kSlabHeight, 0.5 * kSlabHeight})
+                for (const Vec2 &p : polygon)
+                    vertices->emplace_back(p.x() - origin.x(), p.y() - origin.y(), z);
+            // Faces as FCL encodes them: a count, then indices counter-clockwise seen from outside.
+            auto faces = std::make_shared<std::vector<int>>();
+            faces->push_back(n);
+            for (int k = 0; k < n; ++k)
+                faces->push_back(n + k);
+            faces->push_back(n);
+            for (int k = n - 1; k >= 0; --k)
+                faces->push_back(k);
+            for (int k = 0; k < n; ++k)
+            {
+                const int next = (k + 1) % n;
+                faces->insert(faces->end(), {4, k, next, n + next, n + k});
+            }
+            return std::make_shared<const fcl::Convexd>(vertices, n + 2, faces, true);
+        }
+
+        /** One convex piece of an obstacle as FCL geometry, placed as at t = 0. */
+        struct Piece
+        {
+            std::size_t obstacle;
+            std::shared_ptr<const fcl::CollisionGeometryd> geometry;
+            Vec2 position;  // of the geometry's frame at t = 0, px
+            double angle;   // of the geometry's frame, rad
+            Box2 bounds;    // at t = 0
+        };
+
+        /** The two discs and the stick of a pair at one pose, each grown by `inflation` px, as FCL shapes. */
+        class PairSolid
+        {
+        public:
+            PairSolid(const PairPose &pose, double radius, double width, double inflation)
+              : disc_(radius + inflation, kSlabHeight)
+              , stick_(pose.separation + 2.0 * inflation, width + 2.0 * inflation, kSlabHeight)
+              , discI_(planarTransform(pose.robotI(), 0.0))
+              , discJ_(planarTransform(pose.robotJ(), 0.0))
+              , stickPose_(planarTransform(pose.center, pose.heading))
+            {
+                const double r = radius + inflation;
+                const double c = std::abs(std::cos(pose.heading)), s = std::abs(std::sin(pose.heading));
+                const double hl = 0.5 * pose.separation + inflation, hw = 0.5 * width + inflation;
+                const Vec2 stickHalf(c * hl + s * hw, s * hl + c * hw);
+                const Vec2 discHalf(r, r);
+                const Vec2 i = pose.robotI(), j = pose.robotJ();
+                bounds_.min = (pose.center - stickHalf).cwiseMin(i - discHalf).cwiseMin(j - discHalf);
+                bounds_.max = (pose.center + stickHalf).cwiseMax(i + discHalf).cwiseMax(j + discHalf);
+            }
+
+            /** The smallest axis-aligned box holding the grown shapes. */
+            const Box2 &bounds() const
+            {
+                return bounds_;
+            }
+
+            bool collides(const fcl::CollisionGeometryd &geometry, const fcl::Transform3d &tf) const
+            {
+                return collide(disc_, discI_, geometry, tf) || collide(disc_, discJ_, geometry, tf) ||
+                       collide(stick_, stickPose_, geometry, tf);
+            }
+
+            bool collides(const PairSolid &other) const
+            {
+                return bounds_.meets(other.bounds_) &&
+                       (other.collides(disc_, discI_) || other.collides(disc_, discJ_) ||
+                        other.collides(stick_, stickPose_));
+            }
+
+        private:
+            fcl::Cylinderd disc_;
+            fcl::Boxd stick_;
+            fcl::Transform3d discI_;
+            fcl::Transform3d discJ_;
+            fcl::Transform3d stickPose_;
+            Box2 bounds_;
+        };
+
+        /** A pair of the plan that is well formed enough to simulate. */
+        struct Track
+        {
+            std::string name;
+            PairTrajectory trajectory;
+        };
+
+        /** How a pair moves on the segment holding time t: constant rates (px/s, rad/s). */
+        struct SegmentRates
+        {
+            Vec2 centerVelocity{Vec2::Zero()};
+            double turnRate{0.0};
+            double stretchRate{0.0};
+            double maxSeparation{0.0};
+        };
+
+        // The waypoint segment [k - 1, k] holding t, or 0 if t is at or after the end.
+        std::size_t segmentAt(const PairTrajectory &trajectory, double t)
+        {
+            const auto &w = trajectory.waypoints();
+            if (w.size() < 2 || t >= trajectory.endTime())
+                return 0;
+            const auto upper =
+                std::upper_bound(w.begin(), w.end(), t, [](double value, const Waypoint &p) { return value < p[0]; });
+            return std::max<std::size_t>(static_cast<std::size_t>(upper - w.begin()), 1);
+        }
+
+        SegmentRates ratesOfSegment(const PairTrajectory &trajectory, std::size_t k)
+        {
+            SegmentRates rates;
+            if (k == 0)
+            {
+                rates.maxSeparation = trajectory.poseAtWaypoint(trajectory.waypoints().size() - 1).separation;
+                return rates;
+            }
+            const Waypoint &a = trajectory.waypoints()[k - 1], &b = trajectory.waypoints()[k];
+            const double dt = b[0] - a[0];
+            const PairPose from = PairTrajectory::poseOf(a), to = PairTrajectory::poseOf(b);
+            rates.centerVelocity = (to.center - from.center) / dt;
+            rates.turnRate = PairTrajectory::headingDelta(from.heading, to.heading) / dt;
+            rates.stretchRate = (to.separation - from.separation) / dt;
+            rates.maxSeparation = std::max(from.separation, to.separation);
+            return rates;
+        }
+
+        // The bound of FORMATS.md: no point of the pair moves faster than this (px/s) on the segment.
+        double sweepRate(const SegmentRates &rates, double radius, double width)
+        {
+            const double half = 0.5 * rates.maxSeparation;
+            const double reach = std::max(half + radius, std::hypot(half, 0.5 * width));
+            return rates.centerVelocity.norm() + std::abs(rates.turnRate) * reach + 0.5 * std::abs(rates.stretchRate);
+        }
+
+        enum class Contact
+        {
+            Overlap,
+            TooClose
+        };
+
+        struct Finding
+        {
+            double time;
+            Contact contact;
+        };
+
+        // The first contact on [t0, t1] of a moving set whose points move at most `rate` px/s, by bisection
+        // in time order. touches(t, g) says whether the set at t, grown by g px, touches what it is checked
+        // against; touches(t, 0) is the exact test.
+        template <typename Touches>
+        std::optional<Finding> firstContact(double t0, double t1, double rate, const Touches &touches)
+        {
+            const double tm = 0.5 * (t0 + t1);
+            const double delta = 0.5 * (t1 - t0) * rate;
+            if (!touches(tm, delta + kContactPadding))
+                return std::nullopt;
+            if (delta < kResolution || !(t0 < tm && tm < t1))
+                return Finding{tm, touches(tm, 0.0) ? Contact::Overlap : Contact::TooClose};
+            if (auto left = firstContact(t0, tm, rate, touches))
+                return left;
+            if (touches(tm, 0.0))
+                return Finding{tm, Contact::Overlap};
+            return firstContact(tm, t1, rate, touches);
+        }
+
+        std::string contactText(const std::string &pair, const std::string &other, const Finding &finding)
+        {
+            if (finding.contact == Contact::Overlap)
+                return pair + " overlaps " + other + " at t=" + num(finding.time);
+            return pair + " comes within 1e-5 px of " + other + " at t=" + num(finding.time) +
+                   " (clearance below 1e-5 px)";
+        }
+
+        struct SpeedFinding
+        {
+            double time;
+            double speed;
+            char robot;
+        };
+
+        // The first instant on [t0, t1] of segment `rates` where a robot centre is faster than `limit`.
+        // The robot velocities, seen in the stick's frame, are a vector of fixed length |dc/dt| turning at
+        // -dtheta/dt plus (+-ds/dt / 2, +-dtheta/dt * s / 2), which changes at dtheta/dt * ds/dt / 2: so
+        // |v| changes at most at |dtheta/dt| * (|dc/dt| + |ds/dt| / 2) px/s^2.
+        std::optional<SpeedFinding> firstTooFast(const PairTrajectory &trajectory, const SegmentRates &rates,
+                                                 double t0, double t1, double maxSpeed)
+        {
+            const double limit = maxSpeed * (1.0 + kSpeedSlack);
+            const double change =
+                std::abs(rates.turnRate) * (rates.centerVelocity.norm() + 0.5 * std::abs(rates.stretchRate));
+            const double tm = 0.5 * (t0 + t1);
+            const PairPose pose = trajectory.poseAt(tm);
+            const Vec2 a = pose.axis(), n(-a.y(), a.x());
+            const Vec2 relative = 0.5 * rates.stretchRate * a + 0.5 * rates.turnRate * pose.separation * n;
+            const double speedI = (rates.centerVelocity - relative).norm();
+            const double speedJ = (rates.centerVelocity + relative).norm();
+            const double speed = std::max(speedI, speedJ);
+            const double bound = 0.5 * (t1 - t0) * change;
+            if (speed + bound <= limit)
+                return std::nullopt;
+            const SpeedFinding here{tm, speed, speedI >= speedJ ? 'i' : 'j'};
+            if (bound <= maxSpeed * kSpeedSlack || !(t0 < tm && tm < t1))
+                return speed > limit ? std::optional<SpeedFinding>(here) : std::nullopt;
+            if (auto left = firstTooFast(trajectory, rates, t0, tm, maxSpeed))
+                return left;
+            if (speed > limit)
+                return here;
+            return firstTooFast(trajectory, rates, tm, t1, maxSpeed);
+        }
+
+        bool strictlyInside(const Box2 &box, const WorldBounds &bounds)
+        {
+            return box.min.x() > bounds.xmin() && box.min.y() > bounds.ymin() && box.max.x() < bounds.xmax() &&
+                   box.max.y() < bounds.ymax();
+        }
+    }  // namespace
+
+    struct PlanValidator::ObstacleGeometry
+    {
+        std::vector<Piece> pieces;
+    };
+
+    PlanValidator::PlanValidator(const Scenario &scenario) : scenario_(scenario)
+    {
+        auto geometry = std::make_unique<ObstacleGeometry>();
+        const auto &obstacles = scenario_.obstacles();
+        for (std::size_t k = 0; k < obstacles.size(); ++k)
+        {
+            const Obstacle &o = obstacles[k];
+            switch (o.shape())
+            {
+                case Obstacle::Shape::Circle:
+                {
+                    const Vec2 r(o.radius(), o.radius());
+                    geometry->pieces.push_back({k, std::make_shared<const fcl::Cylinderd>(o.radius(), kSlabHeight),
+                                                o.center(), 0.0, Box2{o.center() - r, o.center() + r}});
+                    break;
+                }
+                case Obstacle::Shape::Rectangle:
+                    geometry->pieces.push_back(
+                        {k, std::make_shared<const fcl::Boxd>(o.size().x(), o.size().y(), kSlabHeight), o.center(),
+                         o.angle(), boxAround(o.outline())});
+                    break;
+                case Obstacle::Shape::Polygon:
+                    for (const std::vector<Vec2> &piece : decomposeSimplePolygon(o.outline()))
+                    {
+                        Vec2 centroid = Vec2::Zero();
+                        for (const Vec2 &p : piece)
+                            centroid += p;
+                        centroid /= static_cast<double>(piece.size());
+                        geometry->pieces.push_back({k, prism(piece, centroid), centroid, 0.0, boxAround(piece)});
+                    }
+                    break;
+            }
+        }
+        obstacles_ = std::move(geometry);
+    }
+
+    PlanValidator::~PlanValidator() = default;
+
+    std::vector<Violation> PlanValidator::validate(const Plan &plan) const
+    {
+        std::vector<Violation> found;
+        const auto report = [&](double time, const std::string &pair, std::string what) {
+            found.push_back({time, pair, std::move(what)});
+        };
+
+        // The plan as a whole.
+        if (plan.format != kFormat)
+            report(0.0, "", "format is " + quoted(plan.format) + ", not " + quoted(kFormat));
+        if (plan.scenario != scenario_.name())
+            report(0.0, "", "the plan is for scenario " + quoted(plan.scenario) + ", not " + quoted(scenario_.name()));
+        const bool carriesPaths = plan.status == PlanStatus::Exact || plan.status == PlanStatus::Approximate;
+        if (carriesPaths && plan.pairs.empty())
+            report(0.0, "", std::string("status ") + toString(plan.status) + " but the plan has no pairs");
+
+        // Each pair on its own: names, waypoints, start, centre distance, goal.
+        const RobotSpec &robot = scenario_.robot();
+        const StickSpec &stick = scenario_.stick();
+        std::map<std::string, std::size_t> seen;
+        std::vector<Track> tracks;
+        for (std::size_t p = 0; p < plan.pairs.size(); ++p)
+        {
+            const PlanPair &pair = plan.pairs[p];
+            const std::string &name = pair.name;
+            const auto spec = std::find_if(scenario_.pairs().begin(), scenario_.pairs().end(),
+                                           [&](const PairSpec &s) { return s.name() == name; });
+            if (spec == scenario_.pairs().end())
+            {
+                report(0.0, name,
+                       "pairs[" + std::to_string(p) + "] is " + quoted(name) + ", not a pair of the scenario");
+                continue;
+            }
+            if (!seen.emplace(name, p).second)
+            {
+                report(0.0, name, name + " appears more than once (pairs[" + std::to_string(seen[name]) +
+                                      "] and pairs[" + std::to_string(p) + "])");
+                continue;
+            }
+            const auto &w = pair.waypoints;
+            if (w.empty())
+            {
+                report(0.0, name, name + " has no waypoints");
+                continue;
+            }
+            bool wellFormed = true;
+            for (std::size_t k = 0; k < w.size() && wellFormed; ++k)
+            {
+                for (double v : w[k])
+                    if (!std::isfinite(v))
+                    {
+                        report(0.0, name, name + " waypoint " + std::to_string(k) + " holds a non-finite number");
+                        wellFormed = false;
+                        break;
+                    }
+                if (wellFormed && k > 0 && !(w[k][0] > w[k - 1][0]))
+                {
+                    report(w[k][0], name, name + " waypoint " + std::to_string(k) + " has t=" + num(w[k][0]) +
+                                              ", not after t=" + num(w[k - 1][0]) +
+                                              " (times must strictly increase)");
+                    wellFormed = false;
+                }
+            }
+            if (!wellFormed)
+                continue;
+            if (w.front()[0] != 0.0)
+            {
+                report(w.front()[0], name, name + " starts at t=" + num(w.front()[0]) + ", not at t=0");
+                continue;
+            }
+            Track track{name, PairTrajectory(w)};
+
+            const Vec2 startI(w.front()[1], w.front()[2]), startJ(w.front()[3], w.front()[4]);
+            const PairPlacement &start = spec->start();
+            if ((startI - start.i).norm() > kStartTolerance || (startJ - start.j).norm() > kStartTolerance)
+                report(0.0, name, name + " does not begin at its start: robots at " + point(startI) + " and " +
+                                      point(startJ) + " instead of " + point(start.i) + " and " + point(start.j));
+            for (std::size_t k = 0; k < w.size(); ++k)
+            {
+                const double separation = track.trajectory.poseAtWaypoint(k).separation;
+                if (std::abs(separation - stick.length()) > stick.tolerance() + kRoundingSlack)
+                {
+                    report(w[k][0], name, name + " has its centres " + num(separation) + " px apart at waypoint " +
+                                              std::to_string(k) + " (t=" + num(w[k][0]) + "), not within " +
+                                              num(stick.tolerance()) + " px of stick.length " +
+                                              num(stick.length()));
+                    break;
+                }
+            }
+            if (plan.status == PlanStatus::Exact)
+            {
+                const Vec2 endI(w.back()[1], w.back()[2]), endJ(w.back()[3], w.back()[4]);
+                const double missI = (endI - spec->goal().i).norm(), missJ = (endJ - spec->goal().j).norm();
+                if (std::max(missI, missJ) > scenario_.goalTolerance() + kRoundingSlack)
+                    report(w.back()[0], name, name + " ends with its robots " + num(missI) + " and " + num(missJ) +
+                                                  " px from their goals, more than goal_tolerance " +
+                                                  num(scenario_.goalTolerance()) + ", but the status is exact");
+            }
+            tracks.push_back(std::move(track));
+        }
+        if (carriesPaths)
+            for (const PairSpec &spec : scenario_.pairs())
+                if (seen.count(spec.name()) == 0)
+                    report(0.0, spec.name(), spec.name() + " is missing from the plan");
+
+        // Speed, one segment at a time.
+        for (const Track &track : tracks)
+        {
+            const PairTrajectory &trajectory = track.trajectory;
+            for (std::size_t k = 1; k <= trajectory.segmentCount(); ++k)
+            {
+                const SegmentRates rates = ratesOfSegment(trajectory, k);
+                const auto fast = firstTooFast(trajectory, rates, trajectory.waypoints()[k - 1][0],
+                                               trajectory.waypoints()[k][0], robot.maxSpeed());
+                if (fast)
+                {
+                    report(fast->time, track.name,
+                           track.name + " robot " + fast->robot + " moves at " + num(fast->speed) +
+                               " px/s, faster than robot.max_speed " + num(robot.maxSpeed()) + " px/s, at t=" +
+                               num(fast->time));
+                    break;
+                }
+            }
+        }
+
+        // Contacts, on the union of all pairs' waypoint times.
+        std::vector<double> grid;
+        for (const Track &track : tracks)
+            for (const Waypoint &w : track.trajectory.waypoints())
+                grid.push_back(w[0]);
+        std::sort(grid.begin(), grid.end());
+        grid.erase(std::unique(grid.begin(), grid.end()), grid.end());
+        if (grid.size() == 1)
+            grid.push_back(grid.front());
+
+        const double radius = robot.radius(), width = stick.width();
+        const std::vector<Piece> &pieces = obstacles_->pieces;
+        const std::size_t obstacleCount = scenario_.obstacles().size();
+        const std::size_t n = tracks.size();
+        std::vector<bool> boundsReported(n, false);
+        std::vector<std::vector<bool>> obstacleReported(n, std::vector<bool>(obstacleCount, false));
+        std::vector<std::vector<bool>> pairReported(n, std::vector<bool>(n, false));
+        std::vector<double> rate(n);
+        for (std::size_t g = 0; g + 1 < grid.size(); ++g)
+        {
+            const double t0 = grid[g], t1 = grid[g + 1], mid = 0.5 * (t0 + t1);
+            for (std::size_t p = 0; p < n; ++p)
+            {
+                const PairTrajectory &trajectory = tracks[p].trajectory;
+                rate[p] = sweepRate(ratesOfSegment(trajectory, segmentAt(trajectory, mid)), radius, width);
+            }
+            for (std::size_t p = 0; p < n; ++p)
+            {
+                const Track &track = tracks[p];
+                const auto solidAt = [&](const Track &which, double t, double grow) {
+                    return PairSolid(which.trajectory.poseAt(t), radius, width, grow);
+                };
+
+                if (!boundsReported[p])
+                {
+                    const auto outside = [&](double t, double grow) {
+                        return !strictlyInside(solidAt(track, t, grow).bounds(), scenario_.bounds());
+                    };
+                    if (const auto finding = firstContact(t0, t1, rate[p], outside))
+                    {
+                        report(finding->time, track.name,
+                               finding->contact == Contact::Overlap
+                                   ? track.name + " is not strictly inside the world bounds at t=" + num(finding->time)
+                                   : contactText(track.name, "the world bounds", *finding));
+                        boundsReported[p] = true;
+                    }
+                }
+
+                std::vector<std::optional<Finding>> first(obstacleCount);
+                for (const Piece &piece : pieces)
+                {
+                    if (obstacleReported[p][piece.obstacle])
+                        continue;
+                    const ObstacleMotion &motion = scenario_.obstacles()[piece.obstacle].motion();
+                    const auto touches = [&](double t, double grow) {
+                        const Vec2 shift = motion.displacementAt(t);
+                        const PairSolid solid = solidAt(track, t, grow);
+                        return solid.bounds().meets(piece.bounds.shifted(shift)) &&
+                               solid.collides(*piece.geometry, planarTransform(piece.position + shift, piece.angle));
+                    };
+                    const auto finding = firstContact(t0, t1, rate[p] + motion.maxSpeed(), touches);
+                    auto &best = first[piece.obstacle];
+                    if (finding && (!best || finding->time < best->time))
+                        best = finding;
+                }
+                for (std::size_t o = 0; o < obstacleCount; ++o)
+                    if (first[o])
+                    {
+                        report(first[o]->time, track.name,
+                               contactText(track.name, "obstacles[" + std::to_string(o) + "]", *first[o]));
+                        obstacleReported[p][o] = true;
+                    }
+
+                for (std::size_t q = p + 1; q < n; ++q)
+                {
+                    if (pairReported[p][q])
+                        continue;
+                    const auto touches = [&](double t, double grow) {
+                        return solidAt(track, t, grow).collides(solidAt(tracks[q], t, 0.0));
+                    };
+                    if (const auto finding = firstContact(t0, t1, rate[p] + rate[q], touches))
+                    {
+                        report(finding->time, track.name, contactText(track.name, tracks[q].name, *finding));
+                        pairReported[p][q] = true;
+                    }
+                }
+            }
+        }
+
+        std::stable_sort(found.begin(), found.end(),
+                         [](const Violation &a, const Violation &b) { return a.time < b.time; });
+        return found;
+    }
+}  // namespace twinmcs

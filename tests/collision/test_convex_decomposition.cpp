@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -176,8 +177,9 @@ BOOST_AUTO_TEST_CASE(degenerate_input_throws)
                           twinmcs::ModelError, fieldIsPoints);
     BOOST_CHECK_EXCEPTION(twinmcs::decomposeSimplePolygon({Vec2(0, 0), Vec2(1, 0), Vec2(1, 0), Vec2(0, 0)}),
                           twinmcs::ModelError, fieldIsPoints);
-    BOOST_CHECK_EXCEPTION(twinmcs::decomposeSimplePolygon({Vec2(0, 0), Vec2(1, 0), Vec2(NAN, 1)}),
-                          twinmcs::ModelError, fieldIsPoints);
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    BOOST_CHECK_EXCEPTION(twinmcs::decomposeSimplePolygon({Vec2(0, 0), Vec2(1, 0), Vec2(nan, 1)}), twinmcs::ModelError,
+                          fieldIsPoints);
     // A bow tie crosses itself: its signed area is 0.
     BOOST_CHECK_EXCEPTION(twinmcs::decomposeSimplePolygon({Vec2(0, 0), Vec2(2, 2), Vec2(2, 0), Vec2(0, 2)}),
                           twinmcs::ModelError, fieldIsPoints);

@@ -119,8 +119,9 @@ BOOST_AUTO_TEST_CASE(stick_against_polygon_edge)
     // A stick (width 10) lying parallel to the top edge, 2.5 above it.
     const auto stick = box(2, 12.5, 8, 22.5);
     BOOST_CHECK(!twinmcs::convexOverlap(stick.data(), stick.size(), obstacle.data(), obstacle.size()));
-    BOOST_CHECK_CLOSE(twinmcs::convexDistance(stick.data(), stick.size(), obstacle.data(), obstacle.size()), 2.5, 1e-12);
-    BOOST_CHECK_CLOSE(twinmcs::convexDistance(obstacle.data(), obstacle.size(), stick.data(), stick.size()), 2.5, 1e-12);
+    const double d = twinmcs::convexDistance(stick.data(), stick.size(), obstacle.data(), obstacle.size());
+    BOOST_CHECK_CLOSE(d, 2.5, 1e-12);
+    BOOST_CHECK_EQUAL(twinmcs::convexDistance(obstacle.data(), obstacle.size(), stick.data(), stick.size()), d);
     // Touching along the edge is a collision.
     const auto touching = box(2, 10, 8, 20);
     BOOST_CHECK(twinmcs::convexOverlap(touching.data(), touching.size(), obstacle.data(), obstacle.size()));

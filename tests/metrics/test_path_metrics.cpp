@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <random>
+#include <string>
 #include <vector>
 
 namespace
@@ -37,18 +38,24 @@ namespace
         return twinmcs::PairTrajectory(waypoints);
     }
 
-    /** Polyline approximation of a robot centre's travelled distance, sampling poseAt() finely. */
+    /** Polyline approximation of a robot centre's travelled distance, sampling each segment with poseAt(). */
     double sampledRobotLength(const twinmcs::PairTrajectory &path, bool robotJ)
     {
         constexpr int kSamples = 20000;
+        const std::vector<twinmcs::Waypoint> &waypoints = path.waypoints();
         double length = 0.0;
-        twinmcs::PairPose previous = path.poseAt(path.startTime());
-        for (int k = 1; k <= kSamples; ++k)
+        for (std::size_t k = 0; k + 1 < waypoints.size(); ++k)
         {
-            const double t = path.startTime() + (path.endTime() - path.startTime()) * k / kSamples;
-            const twinmcs::PairPose pose = path.poseAt(t);
-            length += robotJ ? (pose.robotJ() - previous.robotJ()).norm() : (pose.robotI() - previous.robotI()).norm();
-            previous = pose;
+            const double t0 = waypoints[k][0];
+            const double t1 = waypoints[k + 1][0];
+            twinmcs::PairPose previous = path.poseAt(t0);
+            for (int q = 1; q <= kSamples; ++q)
+            {
+                const twinmcs::PairPose pose = path.poseAt(q == kSamples ? t1 : t0 + (t1 - t0) * q / kSamples);
+                length += robotJ ? (pose.robotJ() - previous.robotJ()).norm()
+                                 : (pose.robotI() - previous.robotI()).norm();
+                previous = pose;
+            }
         }
         return length;
     }

@@ -17,11 +17,11 @@ namespace twinmcs
         /** Deepest accepted nesting of YAML collections (block and flow together). */
         static constexpr std::size_t maxDepth = 64;
         /** Most YAML nodes in the document, counting every alias as a full copy of its anchored node. */
-        static constexpr std::size_t maxNodes = 1000000;
+        static constexpr std::size_t maxNodes = 500000;
         /** Most commas and brackets inside one outermost flow collection (`[...]` or `{...}`, e.g. a JSON file). */
         static constexpr std::size_t maxFlowItems = 250000;
-        /** Most obstacles in one scenario. */
-        static constexpr std::size_t maxObstacles = 100000;
+        /** Most obstacles in one scenario (a circle takes 9 nodes, so maxNodes allows a little more). */
+        static constexpr std::size_t maxObstacles = 50000;
         /** Most robot pairs in one scenario. */
         static constexpr std::size_t maxPairs = 10000;
         /** Most vertices of one polygon obstacle. */

@@ -24,7 +24,10 @@ namespace twinmcs
         std::size_t turns10{0};
         /** Turns by more than 15 degrees. */
         std::size_t turns15{0};
-        /** Travelled length of the stick centre minus the straight-line distance from its start to the goal centre, px. */
+        /**
+         * Travelled length of the stick centre minus the straight-line distance from its start to the goal
+         * centre, px (negative for a path that stops short).
+         */
         double deviation{0.0};
         /**
          * Mean, over the stick centre's arc length, of its perpendicular distance from the straight line through

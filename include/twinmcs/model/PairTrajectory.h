@@ -35,7 +35,9 @@ namespace twinmcs
 
         /**
          * The pose a fraction u in [0, 1] of the way from `from` to `to`: centre and separation linear, heading
-         * along the shorter arc (for a difference of exactly pi, the direct way, as OMPL's SO2 space does).
+         * along the shorter arc. Headings are first wrapped into [-pi, pi) as in OMPL's SO2 space; for a
+         * difference of exactly pi the heading then turns the direct way between the wrapped values, as OMPL
+         * does. The result's heading is in [-pi, pi).
          */
         static PairPose interpolate(const PairPose &from, const PairPose &to, double u);
 

@@ -1,0 +1,92 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+#include <twinmcs/model/Plan.h>
+#include <twinmcs/model/Scenario.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace twinmcs
+{
+    /** One way in which a plan breaks FORMATS.md section 2. */
+    struct Violation
+    {
+        /**
+         * The instant of the violation, s: where the bisection found it (within its resolution), or the
+         * time of the offending waypoint; 0 for violations of the plan as a whole (format, scenario, names).
+         */
+        double time{0.0};
+        /** The name of the pair concerned (the first one, for two pairs); empty for the plan as a whole. */
+        std::string pair;
+        /** Human-readable text, e.g. "pair1 overlaps obstacles[3] at t=1.25". */
+        std::string what;
+    };
+
+    /**
+     * An independent check of a plan against its scenario (FORMATS.md section 2) at every instant, not only
+     * at waypoints, for `twinmcs validate`.
+     *
+     * It is written apart from the planner's motion validator and uses another method, so that the two
+     * do not share a mistake: where the planner advances conservatively on our own planar distances, this
+     * validator asks FCL's boolean collide() about inflated shapes and bisects time. On an interval
+     * [t0, t1] with half-length h and midpoint tm, no point of a pair moves farther from where it is at tm
+     * than delta = h * (|dc/dt| + |dtheta/dt| * reach + |ds/dt| / 2) (c the stick centre, theta the heading,
+     * s the centre distance, reach = max(s_max / 2 + r, hypot(s_max / 2, w / 2))); a moving obstacle adds
+     * h * its maximum speed, and a second pair adds its own delta. The discs grown by delta and the stick
+     * grown by 2 delta in length and width therefore contain everything the pair sweeps on the interval.
+     * If they touch nothing at tm (FCL, with a further 1e-6 px of padding, as FCL's answer is not reliable at
+     * exact contact), the interval is certified; otherwise it is halved, and each midpoint is also checked
+     * with the exact shapes. An exact contact is an overlap; an interval whose delta falls below 1e-5 px
+     * while the grown shapes still touch is reported as a clearance below 1e-5 px (touching counts as a
+     * collision). World bounds are checked the same way on the grown shapes' bounding boxes, which must lie
+     * strictly inside the bounds.
+     *
+     * Also checked: the format string and scenario name; pair names (each plan pair names a scenario pair, at
+     * most once; exact and approximate plans hold every scenario pair); each pair's waypoints are finite,
+     * start at t = 0 and strictly increase; the first waypoint is the pair's start within 1e-6 px; every
+     * waypoint's centre distance is within stick.tolerance of stick.length (1e-9 px slack for rounding;
+     * the distance is linear between waypoints); for exact plans, the last waypoint's robots are within
+     * goal_tolerance of their goals; and no robot centre is faster than robot.max_speed (relative slack
+     * 1e-9), by bisection on the analytic centre velocity with a bound on its rate of change.
+     *
+     * Pairs are simulated together on the union of their waypoint times, up to the last time of any pair;
+     * a pair that has arrived stays at its last waypoint and is still an obstacle to the others. Nothing is
+     * checked after the last waypoint time of the plan. A pair whose waypoints are malformed, or whose name is
+     * unknown or repeated, is reported and left out of the motion checks. Each kind of violation is reported
+     * once per pair (and per obstacle or other pair): the earliest one found.
+     *
+     * validate() is const and thread-safe.
+     */
+    class PlanValidator
+    {
+    public:
+        /**
+         * Builds the FCL geometry of the scenario's obstacles (non-convex polygons are split into convex
+         * pieces).
+         * @throws ModelError if a polygon obstacle cannot be decomposed.
+         */
+        explicit PlanValidator(const Scenario &scenario);
+        ~PlanValidator();
+        PlanValidator(const PlanValidator &) = delete;
+        PlanValidator &operator=(const PlanValidator &) = delete;
+
+        /** The scenario plans are checked against. */
+        const Scenario &scenario() const
+        {
+            return scenario_;
+        }
+
+        /**
+         * Every violation found in `plan`, sorted by time; empty for a valid plan. A plan with status
+         * invalid_start, invalid_goal, timeout or error and no pairs has only its format checked.
+         */
+        std::vector<Violation> validate(const Plan &plan) const;
+
+    private:
+        struct ObstacleGeometry;
+        Scenario scenario_;
+        std::unique_ptr<const ObstacleGeometry> obstacles_;
+    };
+}  // namespace twinmcs

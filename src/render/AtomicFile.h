@@ -1,0 +1,17 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+#include <string>
+
+namespace twinmcs
+{
+    /**
+     * Writes `bytes` to `path` atomically: to a new temporary file in the same directory, flushed to disk and
+     * then renamed over `path`; the temporary file is removed on failure, so `path` is either unchanged or
+     * holds all of `bytes`.
+     * @param who the prefix of the exception messages (the caller's name).
+     * @throws ompl::Exception naming `path` and the system's reason if the file cannot be created, written
+     *         or renamed into place.
+     */
+    void writeFileAtomically(const std::string &path, const std::string &bytes, const std::string &who);
+}  // namespace twinmcs

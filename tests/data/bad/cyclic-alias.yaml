@@ -1,0 +1,3 @@
+# Bad: an alias inside the node it names.
+name: base
+obstacles: &loop [*loop]

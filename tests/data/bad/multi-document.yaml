@@ -1,0 +1,4 @@
+# Bad: two YAML documents.
+name: a
+---
+name: b

@@ -1,0 +1,3 @@
+# Bad: not YAML (an unclosed flow sequence).
+name: [unclosed
+world: {bounds: 

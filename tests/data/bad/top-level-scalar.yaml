@@ -1,0 +1,2 @@
+# Bad: the top level is a scalar.
+hello

@@ -1,0 +1,3 @@
+# Bad: the top level is a sequence.
+- name: base
+- world: {}

@@ -1,0 +1,2 @@
+# SPDX-License-Identifier: BSD-3-Clause
+twinmcs_add_test(test_render_renderer SOURCES test_renderer.cpp LIBS twinmcs_render PkgConfig::Cairo)
