@@ -398,7 +398,8 @@ namespace twinmcs
                     return {build(path, [&] { return ObstacleMotion::waypoints(std::move(pts), speed, cycle); }),
                             start};
                 }
-                fail(join(path, "type"), "unknown motion type '" + truncated(type) + "' (expected linear or waypoints)");
+                fail(join(path, "type"),
+                     "unknown motion type '" + truncated(type) + "' (expected linear or waypoints)");
             }
 
             // A waypoints motion must start at the obstacle's reference point.
@@ -406,10 +407,9 @@ namespace twinmcs
                                   const std::string &path) const
             {
                 if (m.start && *m.start != reference)
-                    fail(join(path, "motion.points[0]"), "must equal the obstacle's " + std::string(referenceName) +
-                                                             " " + formatPoint(reference) +
-                                                             " (a waypoints motion starts where the obstacle is), got " +
-                                                             formatPoint(*m.start));
+                    fail(join(path, "motion.points[0]"),
+                         "must equal the obstacle's " + std::string(referenceName) + " " + formatPoint(reference) +
+                             " (a waypoints motion starts where the obstacle is), got " + formatPoint(*m.start));
             }
 
             // Circle and rectangle centre: required, except that a waypoints motion may give it instead.
@@ -460,7 +460,8 @@ namespace twinmcs
                     std::vector<Vec2> pts = points(required(f, path, "points"), pointsPath,
                                                    ScenarioLimits::maxPolygonPoints);
                     if (pts.size() >= 4 && pts.front() == pts.back())
-                        fail(pointsPath, "the last point repeats the first; a polygon closes by itself, so leave it out");
+                        fail(pointsPath,
+                             "the last point repeats the first; a polygon closes by itself, so leave it out");
                     Motion m = optionalMotion(f, path);
                     if (!pts.empty())
                         checkMotionStart(m, pts.front(), "first vertex points[0]", path);

@@ -309,7 +309,6 @@ namespace twinmcs
             void OnNull(const YAML::Mark &mark, YAML::anchor_t anchor) override
             {
                 auto value = std::make_shared<YamlValue>();
-                value->line = lineOf(mark);
                 leaf(mark, std::move(value), anchor);
             }
 
@@ -329,7 +328,6 @@ namespace twinmcs
                 value->kind = YamlValue::Kind::Scalar;
                 value->scalar = text;
                 value->style = styleOf(tag);
-                value->line = lineOf(mark);
                 leaf(mark, std::move(value), anchor);
             }
 
@@ -380,11 +378,6 @@ namespace twinmcs
                 return YamlValue::Style::OtherTag;
             }
 
-            static std::size_t lineOf(const YAML::Mark &mark)
-            {
-                return mark.line >= 0 ? static_cast<std::size_t>(mark.line) + 1 : 0;
-            }
-
             [[noreturn]] void fail(const YAML::Mark &mark, const std::string &reason) const
             {
                 const std::string where = mark.is_null() ? std::string() :
@@ -413,7 +406,6 @@ namespace twinmcs
                 count(mark, 1);
                 auto value = std::make_shared<YamlValue>();
                 value->kind = kind;
-                value->line = lineOf(mark);
                 stack_.push_back({std::move(value), anchor, nodes_ - 1});
             }
 
@@ -458,7 +450,8 @@ namespace twinmcs
         {
             YAML::Parser parser(stream);
             if (!parser.HandleNextDocument(builder))
-                throw ScenarioError(sourceName, "", "empty file: no YAML document (expected a mapping of scenario keys)");
+                throw ScenarioError(sourceName, "",
+                                    "empty file: no YAML document (expected a mapping of scenario keys)");
             parser.HandleNextDocument(builder);
         }
         catch (const YAML::Exception &e)

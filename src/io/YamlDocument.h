@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 
-#include <cstddef>
 #include <memory>
 #include <string>
 #include <vector>
@@ -23,8 +22,6 @@ namespace twinmcs
             Map
         };
 
-        /** The scalar's text (Scalar only). */
-        std::string scalar;
         /** How a scalar was written. */
         enum class Style : unsigned char
         {
@@ -35,11 +32,12 @@ namespace twinmcs
         };
 
         Kind kind{Kind::Null};
+        /** How the scalar was written (Scalar only). */
         Style style{Style::Plain};
+        /** The scalar's text (Scalar only). */
+        std::string scalar;
         /** Sequence items, or a mapping's keys and values alternating (key 0, value 0, key 1, ...). */
         std::vector<std::shared_ptr<const YamlValue>> items;
-        /** Line of the node in the text, 1-based. */
-        std::size_t line{0};
     };
 
     /**

@@ -34,17 +34,13 @@ namespace twinmcs
         // Every shape is a prism over z in [-1, 1], px.
         constexpr double kSlabHeight = 2.0;
 
-        std::string num(double value)
+        // A number for messages, with up to `digits` significant digits.
+        std::string num(double value, int digits = 9)
         {
-            std::ostringstream shorter;
-            shorter.precision(6);
-            shorter << value;
-            if (std::stod(shorter.str()) == value)
-                return shorter.str();
-            std::ostringstream full;
-            full.precision(17);
-            full << value;
-            return full.str();
+            std::ostringstream out;
+            out.precision(digits);
+            out << value;
+            return out.str();
         }
 
         std::string point(const Vec2 &p)
@@ -285,10 +281,22 @@ namespace twinmcs
             char robot;
         };
 
-        // The first instant on [t0, t1] of segment `rates` where a robot centre is faster than `limit`.
-        // The robot velocities, seen in the stick's frame, are a vector of fixed length |dc/dt| turning at
-        // -dtheta/dt plus (+-ds/dt / 2, +-dtheta/dt * s / 2), which changes at dtheta/dt * ds/dt / 2: so
-        // |v| changes at most at |dtheta/dt| * (|dc/dt| + |ds/dt| / 2) px/s^2.
+        // The speeds of robot i and robot j at time t on the segment with `rates`, px/s: the centre velocity
+        // minus and plus (ds/dt / 2) * a + (dtheta/dt * s / 2) * n, with a the heading axis, n its normal.
+        SpeedFinding robotSpeedAt(const PairTrajectory &trajectory, const SegmentRates &rates, double t)
+        {
+            const PairPose pose = trajectory.poseAt(t);
+            const Vec2 a = pose.axis(), n(-a.y(), a.x());
+            const Vec2 relative = 0.5 * rates.stretchRate * a + 0.5 * rates.turnRate * pose.separation * n;
+            const double speedI = (rates.centerVelocity - relative).norm();
+            const double speedJ = (rates.centerVelocity + relative).norm();
+            return speedI >= speedJ ? SpeedFinding{t, speedI, 'i'} : SpeedFinding{t, speedJ, 'j'};
+        }
+
+        // The first instant on [t0, t1] of segment `rates` where a robot centre is faster than maxSpeed (with
+        // the relative slack). The robot velocities, seen in the stick's frame, are a vector of fixed length
+        // |dc/dt| turning at -dtheta/dt plus (+-ds/dt / 2, +-dtheta/dt * s / 2), which changes at
+        // dtheta/dt * ds/dt / 2: so |v| changes at most at |dtheta/dt| * (|dc/dt| + |ds/dt| / 2) px/s^2.
         std::optional<SpeedFinding> firstTooFast(const PairTrajectory &trajectory, const SegmentRates &rates,
                                                  double t0, double t1, double maxSpeed)
         {
@@ -296,23 +304,32 @@ namespace twinmcs
             const double change =
                 std::abs(rates.turnRate) * (rates.centerVelocity.norm() + 0.5 * std::abs(rates.stretchRate));
             const double tm = 0.5 * (t0 + t1);
-            const PairPose pose = trajectory.poseAt(tm);
-            const Vec2 a = pose.axis(), n(-a.y(), a.x());
-            const Vec2 relative = 0.5 * rates.stretchRate * a + 0.5 * rates.turnRate * pose.separation * n;
-            const double speedI = (rates.centerVelocity - relative).norm();
-            const double speedJ = (rates.centerVelocity + relative).norm();
-            const double speed = std::max(speedI, speedJ);
+            const SpeedFinding here = robotSpeedAt(trajectory, rates, tm);
             const double bound = 0.5 * (t1 - t0) * change;
-            if (speed + bound <= limit)
+            if (here.speed + bound <= limit)
                 return std::nullopt;
-            const SpeedFinding here{tm, speed, speedI >= speedJ ? 'i' : 'j'};
             if (bound <= maxSpeed * kSpeedSlack || !(t0 < tm && tm < t1))
-                return speed > limit ? std::optional<SpeedFinding>(here) : std::nullopt;
+                return here.speed > limit ? std::optional<SpeedFinding>(here) : std::nullopt;
             if (auto left = firstTooFast(trajectory, rates, t0, tm, maxSpeed))
                 return left;
-            if (speed > limit)
+            if (here.speed > limit)
                 return here;
             return firstTooFast(trajectory, rates, tm, t1, maxSpeed);
+        }
+
+        // The fastest robot on [t0, t1] among evenly spaced samples and `known`, for the message.
+        SpeedFinding sampledPeak(const PairTrajectory &trajectory, const SegmentRates &rates, double t0, double t1,
+                                 const SpeedFinding &known)
+        {
+            constexpr int kSamples = 256;
+            SpeedFinding peak = known;
+            for (int k = 0; k <= kSamples; ++k)
+            {
+                const SpeedFinding sample = robotSpeedAt(trajectory, rates, t0 + (t1 - t0) * k / kSamples);
+                if (sample.speed > peak.speed)
+                    peak = sample;
+            }
+            return peak;
         }
 
         bool strictlyInside(const Box2 &box, const WorldBounds &bounds)
@@ -477,14 +494,14 @@ namespace twinmcs
             for (std::size_t k = 1; k <= trajectory.segmentCount(); ++k)
             {
                 const SegmentRates rates = ratesOfSegment(trajectory, k);
-                const auto fast = firstTooFast(trajectory, rates, trajectory.waypoints()[k - 1][0],
-                                               trajectory.waypoints()[k][0], robot.maxSpeed());
-                if (fast)
+                const double t0 = trajectory.waypoints()[k - 1][0], t1 = trajectory.waypoints()[k][0];
+                if (const auto fast = firstTooFast(trajectory, rates, t0, t1, robot.maxSpeed()))
                 {
+                    const SpeedFinding peak = sampledPeak(trajectory, rates, t0, t1, *fast);
                     report(fast->time, track.name,
-                           track.name + " robot " + fast->robot + " moves at " + num(fast->speed) +
-                               " px/s, faster than robot.max_speed " + num(robot.maxSpeed()) + " px/s, at t=" +
-                               num(fast->time));
+                           track.name + " robot " + fast->robot + " is faster than robot.max_speed " +
+                               num(robot.maxSpeed()) + " px/s from t=" + num(fast->time) + " (robot " + peak.robot +
+                               " reaches " + num(peak.speed, 6) + " px/s at t=" + num(peak.time, 6) + ")");
                     break;
                 }
             }

@@ -108,6 +108,6 @@ BOOST_AUTO_TEST_CASE(planners_lists_names_and_parameters)
     BOOST_TEST_REQUIRE(cli.run("planners", log) == 0);
     const std::string text = CliRunner::slurp(log);
     for (const std::string name : {"rrt ", "rrtconnect ", "prm ", "rrtstar ", "prmstar ", "bitstar "})
-        BOOST_TEST(text.find("\n" + name) != std::string::npos || text.rfind(name, 0) == 0, name);
+        BOOST_TEST(("\n" + text).find("\n" + name) != std::string::npos, name);
     BOOST_TEST(text.find("range") != std::string::npos);
 }

@@ -221,7 +221,8 @@ BOOST_AUTO_TEST_CASE(json_form_loads)
     // Compact JSON, without blanks after the colons, too.
     BOOST_TEST(twinmcs::parseScenario(R"({"name":"c","world":{"bounds":[0,0,10,10]},"robot":{"radius":1},)"
                                       R"("stick":{"length":2,"width":1},"obstacles":[],)"
-                                      R"("pairs":[{"name":"p","start":{"i":[1,1],"j":[3,1]},"goal":{"i":[6,6],"j":[8,6]}}]})",
+                                      R"("pairs":[{"name":"p","start":{"i":[1,1],"j":[3,1]},)"
+                                      R"("goal":{"i":[6,6],"j":[8,6]}}]})",
                                       "compact.json")
                    .pairs()
                    .size() == 1u);
@@ -288,7 +289,8 @@ BOOST_AUTO_TEST_CASE(bad_fixtures_refused)
     const std::map<std::string, std::string> expected = {
         {"bad-pair-name.yaml", "pairs[1].name: must match [A-Za-z0-9_.-]+, got 'pair/2'"},
         {"bad-scenario-name.yaml", "name: must match [A-Za-z0-9_.-]+, got 'paper static'"},
-        {"bounds-three-numbers.yaml", "world.bounds: expected four numbers [xmin, ymin, xmax, ymax], got a sequence of 3 items"},
+        {"bounds-three-numbers.yaml",
+         "world.bounds: expected four numbers [xmin, ymin, xmax, ymax], got a sequence of 3 items"},
         {"bounds-xmin-ge-xmax.yaml", "world.bounds: xmin must be less than xmax, got xmin 550 >= xmax 0"},
         {"bounds-ymin-ge-ymax.yaml", "world.bounds: ymin must be less than ymax, got ymin 400 >= ymax 400"},
         {"comments-only.yaml", "empty file: no YAML document (expected a mapping of scenario keys)"},
@@ -299,7 +301,8 @@ BOOST_AUTO_TEST_CASE(bad_fixtures_refused)
         {"duplicate-pair-names.yaml", "pairs[1].name: duplicate pair name 'pair1'"},
         {"empty-pairs.yaml", "pairs: must list at least one pair"},
         {"empty.yaml", "empty file: no YAML document (expected a mapping of scenario keys)"},
-        {"goal-not-stick-length.yaml", "pairs[1].goal: robot centres are 19 apart, but the stick length is 20 within 0.5"},
+        {"goal-not-stick-length.yaml",
+         "pairs[1].goal: robot centres are 19 apart, but the stick length is 20 within 0.5"},
         {"huge-number.yaml", "obstacles[1].angle: must be finite, got 1e999 (too large for a double)"},
         {"inf-bounds.yaml", "world.bounds[2]: must be finite, got .inf"},
         {"json-quoted-number.json", "robot.radius: expected a number, got the quoted string '5'"},
@@ -332,34 +335,46 @@ BOOST_AUTO_TEST_CASE(bad_fixtures_refused)
         {"number-quoted.yaml", "obstacles[0].radius: expected a number, got the quoted string '20'"},
         {"obstacles-not-sequence.yaml", "obstacles: expected a sequence, got 'none'"},
         {"pairs-not-sequence.yaml", "pairs: expected a sequence, got a mapping"},
-        {"point-as-string.yaml", "obstacles[0].center: a point is exactly two numbers [x, y], got the quoted string '300, 100'"},
+        {"point-as-string.yaml",
+         "obstacles[0].center: a point is exactly two numbers [x, y], got the quoted string '300, 100'"},
         {"point-not-number.yaml", "obstacles[0].center[1]: expected a number, got 'abc'"},
-        {"point-three-numbers.yaml", "pairs[1].start.i: a point is exactly two numbers [x, y], got a sequence of 3 items"},
-        {"polygon-closed.yaml", "obstacles[2].points: the last point repeats the first; a polygon closes by itself, so leave it out"},
+        {"point-three-numbers.yaml",
+         "pairs[1].start.i: a point is exactly two numbers [x, y], got a sequence of 3 items"},
+        {"polygon-closed.yaml",
+         "obstacles[2].points: the last point repeats the first; a polygon closes by itself, so leave it out"},
         {"polygon-collinear.yaml", "obstacles[2].points: edges 0 and 2 overlap"},
         {"polygon-repeated-vertex.yaml", "obstacles[2].points: repeats vertex 1 as vertex 2"},
         {"polygon-self-crossing.yaml", "obstacles[2].points: crosses itself: edge 1 meets edge 3"},
         {"polygon-two-points.yaml", "obstacles[2].points: a polygon needs at least 3 points, got 2"},
-        {"polygon-waypoints-mismatch.yaml", "obstacles[2].motion.points[0]: must equal the obstacle's first vertex points[0] [400, 50] (a waypoints motion starts where the obstacle is), got [430, 120]"},
+        {"polygon-waypoints-mismatch.yaml",
+         "obstacles[2].motion.points[0]: must equal the obstacle's first vertex points[0] [400, 50] (a waypoints "
+         "motion starts where the obstacle is), got [430, 120]"},
         {"polygon-with-center.yaml", "obstacles[2].center: unknown key (expected one of: type, points, motion)"},
         {"robot-not-mapping.yaml", "robot: expected a mapping, got '5'"},
-        {"start-not-stick-length.yaml", "pairs[0].start: robot centres are 30 apart, but the stick length is 20 within 0.5"},
+        {"start-not-stick-length.yaml",
+         "pairs[0].start: robot centres are 30 apart, but the stick length is 20 within 0.5"},
         {"tab-indent.yaml", "not valid YAML: illegal map value at line 4, column 8"},
         {"tolerance-too-large.yaml", "stick.tolerance: must be less than the stick length 20, got 25"},
         {"top-level-scalar.yaml", "the top level must be a mapping of scenario keys, got 'hello'"},
         {"top-level-sequence.yaml", "the top level must be a mapping of scenario keys, got a sequence of 2 items"},
         {"unknown-cycle.yaml", "obstacles[4].motion.cycle: unknown cycle 'bounce' (expected loop, pingpong or stop)"},
         {"unknown-motion-key.yaml", "obstacles[3].motion.acceleration: unknown key (expected one of: type, velocity)"},
-        {"unknown-motion-type.yaml", "obstacles[3].motion.type: unknown motion type 'static' (expected linear or waypoints)"},
-        {"unknown-obstacle-key.yaml", "obstacles[1].colour: unknown key (expected one of: type, center, size, angle, motion)"},
-        {"unknown-obstacle-type.yaml", "obstacles[2].type: unknown obstacle type 'triangle' (expected circle, rectangle or polygon)"},
+        {"unknown-motion-type.yaml",
+         "obstacles[3].motion.type: unknown motion type 'static' (expected linear or waypoints)"},
+        {"unknown-obstacle-key.yaml",
+         "obstacles[1].colour: unknown key (expected one of: type, center, size, angle, motion)"},
+        {"unknown-obstacle-type.yaml",
+         "obstacles[2].type: unknown obstacle type 'triangle' (expected circle, rectangle or polygon)"},
         {"unknown-pair-key.yaml", "pairs[1].speed: unknown key (expected one of: name, start, goal)"},
         {"unknown-placement-key.yaml", "pairs[1].start.k: unknown key (expected one of: i, j)"},
         {"unknown-robot-key.yaml", "robot.maxSpeed: unknown key (expected one of: radius, max_speed)"},
-        {"unknown-top-key.yaml", "colour: unknown key (expected one of: name, world, robot, stick, goal_tolerance, obstacles, pairs)"},
+        {"unknown-top-key.yaml",
+         "colour: unknown key (expected one of: name, world, robot, stick, goal_tolerance, obstacles, pairs)"},
         {"unknown-world-key.yaml", "world.size: unknown key (expected one of: bounds)"},
         {"utf16.yaml", "not a YAML text file: invalid UTF-8 byte 0xff at line 1, column 1"},
-        {"waypoints-center-mismatch.yaml", "obstacles[4].motion.points[0]: must equal the obstacle's center [350, 250] (a waypoints motion starts where the obstacle is), got [350, 251]"},
+        {"waypoints-center-mismatch.yaml",
+         "obstacles[4].motion.points[0]: must equal the obstacle's center [350, 250] (a waypoints motion starts "
+         "where the obstacle is), got [350, 251]"},
         {"zero-goal-tolerance.yaml", "goal_tolerance: must be positive, got 0"},
         {"zero-motion-speed.yaml", "obstacles[4].motion.speed: must be positive, got 0"},
         {"zero-rectangle-size.yaml", "obstacles[1].size[1]: must be positive, got 0"},
@@ -518,7 +533,8 @@ BOOST_AUTO_TEST_CASE(oversized_input, *utf::timeout(60))
     std::string flow = "[0";
     for (int k = 0; k < 300000; ++k)
         flow += ",0";
-    BOOST_TEST(contains(errorFor(flow + "]"), "test.yaml: a flow collection ([...] or {...}) has more than 250000 items"));
+    BOOST_TEST(contains(errorFor(flow + "]"),
+                        "test.yaml: a flow collection ([...] or {...}) has more than 250000 items"));
 }
 
 BOOST_AUTO_TEST_CASE(too_many_obstacles, *utf::timeout(30))
@@ -536,9 +552,12 @@ BOOST_AUTO_TEST_CASE(whole_file_shapes)
                "test.yaml: the top level must be a mapping of scenario keys, got a sequence of 2 items");
     BOOST_TEST(errorFor("just text") == "test.yaml: the top level must be a mapping of scenario keys, got 'just text'");
     BOOST_TEST(errorFor("   \n\n") == "test.yaml: empty file: no YAML document (expected a mapping of scenario keys)");
-    BOOST_TEST(errorFor(std::string("name: a\0b", 9)) == "test.yaml: not a YAML text file: NUL byte at line 1, column 8");
-    BOOST_TEST(errorFor("name: \xC0\xAF\n") == "test.yaml: not a YAML text file: invalid UTF-8 byte 0xc0 at line 1, column 7");
+    BOOST_TEST(errorFor(std::string("name: a\0b", 9)) ==
+               "test.yaml: not a YAML text file: NUL byte at line 1, column 8");
+    BOOST_TEST(errorFor("name: \xC0\xAF\n") ==
+               "test.yaml: not a YAML text file: invalid UTF-8 byte 0xc0 at line 1, column 7");
     BOOST_TEST(errorFor("name: \xED\xA0\x80\n") ==
                "test.yaml: not a YAML text file: invalid UTF-8 byte 0xed at line 1, column 7");
-    BOOST_TEST(errorFor("a: &x [*x]\n") == "test.yaml: an alias refers to a node that contains it (cyclic alias) (at line 1)");
+    BOOST_TEST(errorFor("a: &x [*x]\n") ==
+               "test.yaml: an alias refers to a node that contains it (cyclic alias) (at line 1)");
 }

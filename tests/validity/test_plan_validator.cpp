@@ -138,6 +138,11 @@ BOOST_AUTO_TEST_CASE(a_rotation_sweeping_through_a_small_obstacle_is_caught)
     BOOST_CHECK_GT(hits[0].time, 0.0);
     BOOST_CHECK_LT(hits[0].time, 0.47);
 
+    // A speck that robot j's disc only grazes: it dips 0.002 px into the disc, for about 0.01 s.
+    const Obstacle speck = Obstacle::circle(center + 15.008 * Vec2(std::cos(direction), std::sin(direction)), 0.01);
+    const auto grazed = check(worldFor({turn}, {speck}), planOf({turn}));
+    BOOST_CHECK_MESSAGE(matching(grazed, "obstacles[0]").size() == 1, describe(grazed));
+
     // Turning the other way (heading 0 to -1.5 rad) misses it.
     const PlanPair other{"pair1", {at(0.0, center, 0.0), at(1.0, center, -1.5)}};
     const auto clear = check(worldFor({other}, {small}), planOf({other}));
@@ -188,7 +193,7 @@ BOOST_AUTO_TEST_CASE(too_fast_is_caught_between_waypoints)
     // 300 px in 10 s: 30 px/s.
     const PlanPair fast{"pair1", {at(0.0, {50.0, 150.0}), at(10.0, {350.0, 150.0})}};
     const auto violations = check(worldFor({fast}), planOf({fast}));
-    BOOST_CHECK_MESSAGE(matching(violations, "faster than robot.max_speed").size() == 1, describe(violations));
+    BOOST_CHECK_MESSAGE(matching(violations, "is faster than robot.max_speed").size() == 1, describe(violations));
 
     // Nearly half a turn in place in 1.3 s: each robot travels a chord of < 20 px (< 16 px/s on average),
     // but its speed on the arc is (pi - 0.01) / 1.3 * 10 = 24 px/s.
@@ -197,9 +202,9 @@ BOOST_AUTO_TEST_CASE(too_fast_is_caught_between_waypoints)
     const Waypoint &a = spin.waypoints[0], &b = spin.waypoints[1];
     BOOST_REQUIRE_LT(std::hypot(b[3] - a[3], b[4] - a[4]) / 1.3, 20.0);
     const auto spun = check(worldFor({spin}), planOf({spin}));
-    const auto fastHits = matching(spun, "faster than robot.max_speed");
+    const auto fastHits = matching(spun, "is faster than robot.max_speed");
     BOOST_REQUIRE_MESSAGE(fastHits.size() == 1, describe(spun));
-    BOOST_CHECK(fastHits[0].what.find("moves at 24.") != std::string::npos);
+    BOOST_CHECK_MESSAGE(fastHits[0].what.find("reaches 24.09") != std::string::npos, fastHits[0].what);
 
     // Turning at 0.85 rad/s while the centre moves at 12 px/s along +x: robot j's speed peaks at
     // 12 + 8.5 = 20.5 px/s when its heading is -pi/2, at t = 1.8 s, the three-quarter point; at both
@@ -210,8 +215,9 @@ BOOST_AUTO_TEST_CASE(too_fast_is_caught_between_waypoints)
                          {at(0.0, center, heading0), at(duration, center + Vec2(12.0 * duration, 0.0),
                                                          heading0 + omega * duration)}};
     const auto swept = check(worldFor({sweep}), planOf({sweep}));
-    const auto sweepHits = matching(swept, "robot j moves at 20.");
+    const auto sweepHits = matching(swept, "robot j is faster");
     BOOST_REQUIRE_MESSAGE(sweepHits.size() == 1, describe(swept));
+    BOOST_CHECK_MESSAGE(sweepHits[0].what.find("reaches 20.5 px/s at t=1.8") != std::string::npos, sweepHits[0].what);
     BOOST_CHECK_GT(sweepHits[0].time, 1.2);
     BOOST_CHECK_LT(sweepHits[0].time, duration);
 

@@ -23,6 +23,12 @@ namespace twinmcs
          */
         PlanError(std::string file, std::string keyPath, std::string reason);
 
+        /** The whole message, the same text as what(). */
+        std::string message() const
+        {
+            return what();
+        }
+
         /** The file (or source) name. */
         const std::string &file() const
         {
