@@ -28,7 +28,7 @@ int main(int argc, char **argv)
         const twinmcs::ScenarioSetup setup(scenario);
 
         og::SimpleSetup ss(setup.spaceInformation());
-        ss.setProblemDefinition(setup.makeProblemDefinition());
+        ss.setStartAndGoalStates(setup.startState(), setup.goalState(), scenario.goalTolerance());
         ss.setPlanner(std::make_shared<og::RRTConnect>(ss.getSpaceInformation()));
         const ompl::base::PlannerStatus status = ss.solve(timeLimit);
         std::cout << scenario.name() << ": " << status.asString() << "\n";

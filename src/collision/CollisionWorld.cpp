@@ -206,9 +206,15 @@ namespace twinmcs
         return std::max(0.0, d);
     }
 
-    double CollisionWorld::pairClearance(const PairPose &a, const PairPose &b) const
+    double CollisionWorld::pairClearance(const PairPose &a, const PairPose &b, double cap) const
     {
-        return shapeDistance(shapeOf(pair_, a), shapeOf(pair_, b), pair_.robotRadius());
+        // Each pair lies in the disc of radius reach() around its stick centre: pairs whose discs are at
+        // least `cap` apart need no exact distance.
+        const double apart =
+            (a.center - b.center).norm() - pair_.reach(a.separation) - pair_.reach(b.separation);
+        if (apart >= cap)
+            return cap;
+        return std::min(cap, shapeDistance(shapeOf(pair_, a), shapeOf(pair_, b), pair_.robotRadius()));
     }
 
     double CollisionWorld::clearance(const PairPose &pose, double t, double cap) const

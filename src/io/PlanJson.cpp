@@ -67,7 +67,8 @@ namespace twinmcs
         void checkContent(const Plan &plan, const std::string &source)
         {
             if (plan.format != kFormat)
-                throw PlanError(source, "format", "must be \"" + std::string(kFormat) + "\", got \"" + plan.format + "\"");
+                throw PlanError(source, "format",
+                                "must be \"" + std::string(kFormat) + "\", got \"" + plan.format + "\"");
             if (!std::isfinite(plan.planningTime) || plan.planningTime < 0.0)
                 throw PlanError(source, "planning_time", "must be a finite number >= 0, got " +
                                                              numberText(plan.planningTime));
@@ -212,8 +213,8 @@ namespace twinmcs
                 const std::string status = string(member(root, "", "status"), "status");
                 const auto parsed = planStatusFromString(status);
                 if (!parsed)
-                    fail("status", "must be one of exact, approximate, invalid_start, invalid_goal, timeout, error; got \"" +
-                                       status + "\"");
+                    fail("status", "must be one of exact, approximate, invalid_start, invalid_goal, timeout, "
+                                   "error; got \"" + status + "\"");
                 plan.status = *parsed;
                 plan.planningTime = finiteNumber(member(root, "", "planning_time"), "planning_time");
                 if (plan.planningTime < 0.0)

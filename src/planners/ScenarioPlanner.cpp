@@ -43,7 +43,16 @@ namespace twinmcs
                     throw ompl::Exception("planScenario", "planner '" + request.planner + "' has no parameter '" + key +
                                                               "'; its parameters: " + known);
                 }
-                if (!params.setParam(key, value))
+                bool accepted = false;
+                try
+                {
+                    accepted = params.setParam(key, value);
+                }
+                catch (const std::exception &)
+                {
+                    accepted = false;
+                }
+                if (!accepted)
                     throw ompl::Exception("planScenario", "planner '" + request.planner + "' refused " + key + "=" +
                                                               value);
             }
@@ -92,6 +101,13 @@ namespace twinmcs
             return failedPlan(scenario, request, PlanStatus::Error,
                               "scenario '" + scenario.name() + "' has moving obstacles; planner '" + request.planner +
                                   "' plans in static worlds only");
+
+        // Checked here, by pair, rather than left to each planner: some OMPL planners only skip an invalid
+        // goal sample and would report a timeout.
+        if (const std::string why = setup.describeInvalidEndpoint(true); !why.empty())
+            return failedPlan(scenario, request, PlanStatus::InvalidStart, why);
+        if (const std::string why = setup.describeInvalidEndpoint(false); !why.empty())
+            return failedPlan(scenario, request, PlanStatus::InvalidGoal, why);
 
         ompl::base::ProblemDefinitionPtr pdef = setup.makeProblemDefinition();
         auto objective = std::make_shared<RejectionPathLengthObjective>(si);

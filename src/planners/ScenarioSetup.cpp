@@ -6,7 +6,6 @@
 #include <twinmcs/validity/CertifiedMotionValidator.h>
 #include <twinmcs/validity/PairValidityChecker.h>
 
-#include <ompl/base/goals/GoalState.h>
 
 #include <algorithm>
 #include <cmath>
@@ -57,39 +56,55 @@ namespace twinmcs
         si_->setup();
     }
 
-    ompl::base::State *ScenarioSetup::allocStartState() const
+    ompl::base::ScopedState<> ScenarioSetup::startState() const
     {
-        ompl::base::State *state = si_->allocState();
+        ompl::base::ScopedState<> state(si_);
         PairStateView::Poses poses;
         for (std::size_t k = 0; k < scenario_.pairs().size(); ++k)
             poses[k] = PairPose::fromPlacement(scenario_.pairs()[k].start());
-        view_.write(poses, state);
+        view_.write(poses, state.get());
         return state;
     }
 
-    ompl::base::State *ScenarioSetup::allocGoalState() const
+    ompl::base::ScopedState<> ScenarioSetup::goalState() const
     {
-        ompl::base::State *state = si_->allocState();
+        ompl::base::ScopedState<> state(si_);
         PairStateView::Poses poses;
         for (std::size_t k = 0; k < scenario_.pairs().size(); ++k)
             poses[k] = PairPose::fromPlacement(scenario_.pairs()[k].goal());
-        view_.write(poses, state);
+        view_.write(poses, state.get());
         return state;
     }
 
     ompl::base::ProblemDefinitionPtr ScenarioSetup::makeProblemDefinition() const
     {
         auto pdef = std::make_shared<ompl::base::ProblemDefinition>(si_);
-        ompl::base::State *start = allocStartState();
-        ompl::base::State *goalState = allocGoalState();
-        pdef->addStartState(start);
-        auto goal = std::make_shared<ompl::base::GoalState>(si_);
-        goal->setState(goalState);
-        goal->setThreshold(scenario_.goalTolerance());
-        pdef->setGoal(goal);
-        si_->freeState(start);
-        si_->freeState(goalState);
+        pdef->setStartAndGoalStates(startState(), goalState(), scenario_.goalTolerance());
         return pdef;
+    }
+
+    std::string ScenarioSetup::describeInvalidEndpoint(bool start) const
+    {
+        const double margin = PairValidityChecker::kDefaultSafetyMargin;
+        const char *which = start ? "start" : "goal";
+        const auto &pairs = scenario_.pairs();
+        std::vector<PairPose> poses;
+        for (const PairSpec &p : pairs)
+            poses.push_back(PairPose::fromPlacement(start ? p.start() : p.goal()));
+        std::string why;
+        auto add = [&why](const std::string &text) { why += (why.empty() ? "" : "; ") + text; };
+        for (std::size_t k = 0; k < pairs.size(); ++k)
+        {
+            const std::string name = "pair '" + pairs[k].name() + "' " + which;
+            if (world_->boundsClearance(poses[k]) <= margin)
+                add(name + " is not inside the world bounds");
+            else if (world_->obstacleClearance(poses[k]) <= margin)
+                add(name + " overlaps or touches an obstacle");
+            for (std::size_t m = k + 1; m < pairs.size(); ++m)
+                if (world_->pairClearance(poses[k], poses[m]) <= margin)
+                    add(name + " overlaps or touches pair '" + pairs[m].name() + "'");
+        }
+        return why;
     }
 
     bool ScenarioSetup::reachesGoal(const ompl::base::State *state) const

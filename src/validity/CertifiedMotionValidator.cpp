@@ -64,10 +64,10 @@ namespace twinmcs
                     advance = std::min(advance, (c - margin) / bound[k]);
                 for (std::size_t m = k + 1; m < n; ++m)
                 {
-                    const double cp = world.pairClearance(at[k], at[m]);
+                    const double relative = bound[k] + bound[m];
+                    const double cp = world.pairClearance(at[k], at[m], 2.0 * (margin + relative * remaining) + margin);
                     if (cp <= margin)
                         return certified;
-                    const double relative = bound[k] + bound[m];
                     if (relative > 0.0)
                         advance = std::min(advance, (cp - margin) / relative);
                 }

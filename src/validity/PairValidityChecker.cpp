@@ -30,7 +30,7 @@ namespace twinmcs
         {
             result = std::min(result, world_->clearance(poses[k], 0.0, result));
             for (std::size_t m = k + 1; m < n; ++m)
-                result = std::min(result, world_->pairClearance(poses[k], poses[m]));
+                result = std::min(result, world_->pairClearance(poses[k], poses[m], result));
         }
         return result;
     }

@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -337,6 +338,126 @@ namespace twinmcs
             return box.min.x() > bounds.xmin() && box.min.y() > bounds.ymin() && box.max.x() < bounds.xmax() &&
                    box.max.y() < bounds.ymax();
         }
+
+        using Report = std::function<void(double, const std::string &, std::string)>;
+
+        // Reports, per pair, the first instant a robot centre is faster than maxSpeed (px/s).
+        void checkSpeeds(const std::vector<Track> &tracks, double maxSpeed, const Report &report)
+        {
+            for (const Track &track : tracks)
+            {
+                const PairTrajectory &trajectory = track.trajectory;
+                for (std::size_t k = 1; k <= trajectory.segmentCount(); ++k)
+                {
+                    const SegmentRates rates = ratesOfSegment(trajectory, k);
+                    const double t0 = trajectory.waypoints()[k - 1][0], t1 = trajectory.waypoints()[k][0];
+                    if (const auto fast = firstTooFast(trajectory, rates, t0, t1, maxSpeed))
+                    {
+                        const SpeedFinding peak = sampledPeak(trajectory, rates, t0, t1, *fast);
+                        report(fast->time, track.name,
+                               track.name + " robot " + fast->robot + " is faster than robot.max_speed " +
+                                   num(maxSpeed) + " px/s from t=" + num(fast->time) + " (robot " + peak.robot +
+                                   " reaches " + num(peak.speed, 6) + " px/s at t=" + num(peak.time, 6) + ")");
+                        break;
+                    }
+                }
+            }
+        }
+
+        // Reports the first contact of each pair with the world bounds, with each obstacle and with each other
+        // pair, on the union of all pairs' waypoint times.
+        void checkContacts(const Scenario &scenario, const std::vector<Piece> &pieces, const std::vector<Track> &tracks,
+                           const Report &report)
+        {
+            std::vector<double> grid;
+            for (const Track &track : tracks)
+                for (const Waypoint &w : track.trajectory.waypoints())
+                    grid.push_back(w[0]);
+            std::sort(grid.begin(), grid.end());
+            grid.erase(std::unique(grid.begin(), grid.end()), grid.end());
+            if (grid.size() == 1)
+                grid.push_back(grid.front());
+
+            const double radius = scenario.robot().radius(), width = scenario.stick().width();
+                        const std::size_t obstacleCount = scenario.obstacles().size();
+            const std::size_t n = tracks.size();
+            std::vector<bool> boundsReported(n, false);
+            std::vector<std::vector<bool>> obstacleReported(n, std::vector<bool>(obstacleCount, false));
+            std::vector<std::vector<bool>> pairReported(n, std::vector<bool>(n, false));
+            std::vector<double> rate(n);
+            for (std::size_t g = 0; g + 1 < grid.size(); ++g)
+            {
+                const double t0 = grid[g], t1 = grid[g + 1], mid = 0.5 * (t0 + t1);
+                for (std::size_t p = 0; p < n; ++p)
+                {
+                    const PairTrajectory &trajectory = tracks[p].trajectory;
+                    rate[p] = sweepRate(ratesOfSegment(trajectory, segmentAt(trajectory, mid)), radius, width);
+                }
+                for (std::size_t p = 0; p < n; ++p)
+                {
+                    const Track &track = tracks[p];
+                    const auto solidAt = [&](const Track &which, double t, double grow) {
+                        return PairSolid(which.trajectory.poseAt(t), radius, width, grow);
+                    };
+
+                    if (!boundsReported[p])
+                    {
+                        const auto outside = [&](double t, double grow) {
+                            return !strictlyInside(solidAt(track, t, grow).bounds(), scenario.bounds());
+                        };
+                        if (const auto finding = firstContact(t0, t1, rate[p], outside))
+                        {
+                            report(finding->time, track.name,
+                                   finding->contact == Contact::Overlap
+                                       ? track.name + " is not strictly inside the world bounds at t=" +
+                                             num(finding->time)
+                                       : contactText(track.name, "the world bounds", *finding));
+                            boundsReported[p] = true;
+                        }
+                    }
+
+                    std::vector<std::optional<Finding>> first(obstacleCount);
+                    for (const Piece &piece : pieces)
+                    {
+                        if (obstacleReported[p][piece.obstacle])
+                            continue;
+                        const ObstacleMotion &motion = scenario.obstacles()[piece.obstacle].motion();
+                        const auto touches = [&](double t, double grow) {
+                            const Vec2 shift = motion.displacementAt(t);
+                            const PairSolid solid = solidAt(track, t, grow);
+                            return solid.bounds().meets(piece.bounds.shifted(shift)) &&
+                                   solid.collides(*piece.geometry,
+                                                  planarTransform(piece.position + shift, piece.angle));
+                        };
+                        const auto finding = firstContact(t0, t1, rate[p] + motion.maxSpeed(), touches);
+                        auto &best = first[piece.obstacle];
+                        if (finding && (!best || finding->time < best->time))
+                            best = finding;
+                    }
+                    for (std::size_t o = 0; o < obstacleCount; ++o)
+                        if (first[o])
+                        {
+                            report(first[o]->time, track.name,
+                                   contactText(track.name, "obstacles[" + std::to_string(o) + "]", *first[o]));
+                            obstacleReported[p][o] = true;
+                        }
+
+                    for (std::size_t q = p + 1; q < n; ++q)
+                    {
+                        if (pairReported[p][q])
+                            continue;
+                        const auto touches = [&](double t, double grow) {
+                            return solidAt(track, t, grow).collides(solidAt(tracks[q], t, 0.0));
+                        };
+                        if (const auto finding = firstContact(t0, t1, rate[p] + rate[q], touches))
+                        {
+                            report(finding->time, track.name, contactText(track.name, tracks[q].name, *finding));
+                            pairReported[p][q] = true;
+                        }
+                    }
+                }
+            }
+        }
     }  // namespace
 
     struct PlanValidator::ObstacleGeometry
@@ -487,114 +608,8 @@ namespace twinmcs
                 if (seen.count(spec.name()) == 0)
                     report(0.0, spec.name(), spec.name() + " is missing from the plan");
 
-        // Speed, one segment at a time.
-        for (const Track &track : tracks)
-        {
-            const PairTrajectory &trajectory = track.trajectory;
-            for (std::size_t k = 1; k <= trajectory.segmentCount(); ++k)
-            {
-                const SegmentRates rates = ratesOfSegment(trajectory, k);
-                const double t0 = trajectory.waypoints()[k - 1][0], t1 = trajectory.waypoints()[k][0];
-                if (const auto fast = firstTooFast(trajectory, rates, t0, t1, robot.maxSpeed()))
-                {
-                    const SpeedFinding peak = sampledPeak(trajectory, rates, t0, t1, *fast);
-                    report(fast->time, track.name,
-                           track.name + " robot " + fast->robot + " is faster than robot.max_speed " +
-                               num(robot.maxSpeed()) + " px/s from t=" + num(fast->time) + " (robot " + peak.robot +
-                               " reaches " + num(peak.speed, 6) + " px/s at t=" + num(peak.time, 6) + ")");
-                    break;
-                }
-            }
-        }
-
-        // Contacts, on the union of all pairs' waypoint times.
-        std::vector<double> grid;
-        for (const Track &track : tracks)
-            for (const Waypoint &w : track.trajectory.waypoints())
-                grid.push_back(w[0]);
-        std::sort(grid.begin(), grid.end());
-        grid.erase(std::unique(grid.begin(), grid.end()), grid.end());
-        if (grid.size() == 1)
-            grid.push_back(grid.front());
-
-        const double radius = robot.radius(), width = stick.width();
-        const std::vector<Piece> &pieces = obstacles_->pieces;
-        const std::size_t obstacleCount = scenario_.obstacles().size();
-        const std::size_t n = tracks.size();
-        std::vector<bool> boundsReported(n, false);
-        std::vector<std::vector<bool>> obstacleReported(n, std::vector<bool>(obstacleCount, false));
-        std::vector<std::vector<bool>> pairReported(n, std::vector<bool>(n, false));
-        std::vector<double> rate(n);
-        for (std::size_t g = 0; g + 1 < grid.size(); ++g)
-        {
-            const double t0 = grid[g], t1 = grid[g + 1], mid = 0.5 * (t0 + t1);
-            for (std::size_t p = 0; p < n; ++p)
-            {
-                const PairTrajectory &trajectory = tracks[p].trajectory;
-                rate[p] = sweepRate(ratesOfSegment(trajectory, segmentAt(trajectory, mid)), radius, width);
-            }
-            for (std::size_t p = 0; p < n; ++p)
-            {
-                const Track &track = tracks[p];
-                const auto solidAt = [&](const Track &which, double t, double grow) {
-                    return PairSolid(which.trajectory.poseAt(t), radius, width, grow);
-                };
-
-                if (!boundsReported[p])
-                {
-                    const auto outside = [&](double t, double grow) {
-                        return !strictlyInside(solidAt(track, t, grow).bounds(), scenario_.bounds());
-                    };
-                    if (const auto finding = firstContact(t0, t1, rate[p], outside))
-                    {
-                        report(finding->time, track.name,
-                               finding->contact == Contact::Overlap
-                                   ? track.name + " is not strictly inside the world bounds at t=" + num(finding->time)
-                                   : contactText(track.name, "the world bounds", *finding));
-                        boundsReported[p] = true;
-                    }
-                }
-
-                std::vector<std::optional<Finding>> first(obstacleCount);
-                for (const Piece &piece : pieces)
-                {
-                    if (obstacleReported[p][piece.obstacle])
-                        continue;
-                    const ObstacleMotion &motion = scenario_.obstacles()[piece.obstacle].motion();
-                    const auto touches = [&](double t, double grow) {
-                        const Vec2 shift = motion.displacementAt(t);
-                        const PairSolid solid = solidAt(track, t, grow);
-                        return solid.bounds().meets(piece.bounds.shifted(shift)) &&
-                               solid.collides(*piece.geometry, planarTransform(piece.position + shift, piece.angle));
-                    };
-                    const auto finding = firstContact(t0, t1, rate[p] + motion.maxSpeed(), touches);
-                    auto &best = first[piece.obstacle];
-                    if (finding && (!best || finding->time < best->time))
-                        best = finding;
-                }
-                for (std::size_t o = 0; o < obstacleCount; ++o)
-                    if (first[o])
-                    {
-                        report(first[o]->time, track.name,
-                               contactText(track.name, "obstacles[" + std::to_string(o) + "]", *first[o]));
-                        obstacleReported[p][o] = true;
-                    }
-
-                for (std::size_t q = p + 1; q < n; ++q)
-                {
-                    if (pairReported[p][q])
-                        continue;
-                    const auto touches = [&](double t, double grow) {
-                        return solidAt(track, t, grow).collides(solidAt(tracks[q], t, 0.0));
-                    };
-                    if (const auto finding = firstContact(t0, t1, rate[p] + rate[q], touches))
-                    {
-                        report(finding->time, track.name, contactText(track.name, tracks[q].name, *finding));
-                        pairReported[p][q] = true;
-                    }
-                }
-            }
-        }
+        checkSpeeds(tracks, robot.maxSpeed(), report);
+        checkContacts(scenario_, obstacles_->pieces, tracks, report);
 
         std::stable_sort(found.begin(), found.end(),
                          [](const Violation &a, const Violation &b) { return a.time < b.time; });

@@ -5,12 +5,12 @@
 #include <twinmcs/io/PlanJson.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
 #include <string>
-#include <unistd.h>
 
 using namespace twinmcs;
 
@@ -270,7 +270,8 @@ BOOST_AUTO_TEST_CASE(malformed_plans_are_refused_naming_the_key)
                  "", "number overflow");
     checkRefused(exampleWith("[0.0, 40, 60, 60, 60]", "{\"t\": 0}"), "pairs[0].waypoints[0]", "array");
     checkRefused(exampleWith("\"pairs\": [", "\"pairs\": [7, "), "pairs[0]", "object");
-    checkRefused(exampleWith(",\n  \"metrics\": {\"pair1\": {\"path_length\": 451.2, \"steps\": 31, \"turns\": 9}}", ""),
+    checkRefused(exampleWith(",\n  \"metrics\": {\"pair1\": {\"path_length\": 451.2, \"steps\": 31, \"turns\": 9}}",
+                             ""),
                  "metrics", "is required");
     checkRefused(exampleWith("\"metrics\": {\"pair1\"", "\"metrics\": {\"pair9\""), "metrics.pair1",
                  "every pair needs metrics");

@@ -51,8 +51,11 @@ namespace twinmcs
          */
         double boundsClearance(const PairPose &pose) const;
 
-        /** Exact distance (px) between two pairs of this world's geometry; 0 when touching or overlapping. */
-        double pairClearance(const PairPose &a, const PairPose &b) const;
+        /**
+         * Exact distance (px) between two pairs of this world's geometry, or `cap` if they are at least `cap`
+         * apart; 0 when touching or overlapping.
+         */
+        double pairClearance(const PairPose &a, const PairPose &b, double cap = kNoCap) const;
 
         /** min(obstacleClearance, boundsClearance): the pair's clearance from everything static or moving. */
         double clearance(const PairPose &pose, double t = 0.0, double cap = kNoCap) const;

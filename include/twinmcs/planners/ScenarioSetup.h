@@ -7,10 +7,12 @@
 #include <twinmcs/validity/PairStateView.h>
 
 #include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/ScopedState.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/geometric/PathGeometric.h>
 
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace twinmcs
@@ -38,9 +40,16 @@ namespace twinmcs
          */
         ompl::base::ProblemDefinitionPtr makeProblemDefinition() const;
 
-        /** The start (or goal) joint state; the caller frees it with si->freeState. */
-        ompl::base::State *allocStartState() const;
-        ompl::base::State *allocGoalState() const;
+        /** The joint start state of all pairs. */
+        ompl::base::ScopedState<> startState() const;
+        /** The joint goal state of all pairs. */
+        ompl::base::ScopedState<> goalState() const;
+
+        /**
+         * Why the start (or goal) joint state is invalid, naming the pair(s): out of the bounds, overlapping an
+         * obstacle or another pair, or closer than the safety margin; empty if it is valid.
+         */
+        std::string describeInvalidEndpoint(bool start) const;
 
         /** True if both robots of every pair are within goal_tolerance of their goals at `state`. */
         bool reachesGoal(const ompl::base::State *state) const;
