@@ -45,6 +45,11 @@ namespace twinmcs
                        reach * std::abs(PairTrajectory::headingDelta(from[k].heading, to[k].heading)) +
                        0.5 * std::abs(to[k].separation - from[k].separation);
 
+        // Steps aim at half the margin, while a clearance at or below the margin fails: approaching an
+        // obstacle, the clearance at the step points falls geometrically towards margin / 2 and so crosses
+        // the margin after finitely many steps (aiming at the margin itself would only approach it). Every
+        // instant of an accepted motion is therefore at least margin / 2 clear.
+        const double target = 0.5 * margin;
         double u = 0.0;
         double certified = 0.0;  // the last fraction whose clearances were all above the margin
         for (unsigned int step = 0; step < maxSteps_; ++step)
@@ -56,25 +61,24 @@ namespace twinmcs
             for (std::size_t k = 0; k < n; ++k)
             {
                 // Clearance beyond what finishing the motion needs does not matter: cap the query there.
-                const double needed = margin + bound[k] * remaining;
-                const double c = world.clearance(at[k], 0.0, 2.0 * needed + margin);
+                const double c = world.clearance(at[k], 0.0, 2.0 * (margin + bound[k] * remaining));
                 if (c <= margin)
                     return certified;
                 if (bound[k] > 0.0)
-                    advance = std::min(advance, (c - margin) / bound[k]);
+                    advance = std::min(advance, (c - target) / bound[k]);
                 for (std::size_t m = k + 1; m < n; ++m)
                 {
                     const double relative = bound[k] + bound[m];
-                    const double cp = world.pairClearance(at[k], at[m], 2.0 * (margin + relative * remaining) + margin);
+                    const double cp = world.pairClearance(at[k], at[m], 2.0 * (margin + relative * remaining));
                     if (cp <= margin)
                         return certified;
                     if (relative > 0.0)
-                        advance = std::min(advance, (cp - margin) / relative);
+                        advance = std::min(advance, (cp - target) / relative);
                 }
             }
+            certified = u;
             if (advance >= remaining)
                 return 1.0;
-            certified = u;
             u += advance;
         }
         return certified;

@@ -17,11 +17,13 @@ namespace twinmcs
      * Along a motion between two states the pairs follow FORMATS.md section 2 (centre and separation linear,
      * heading along the shorter arc). For pair k, no point of its discs or stick moves farther than
      * D_k = |dc| + reach * |dheading| + |dseparation| / 2 over the whole motion, at a constant bound on the
-     * rate. At fraction u the exact clearance c of pair k from bounds and obstacles therefore stays above the
-     * safety margin m for every fraction up to u + (c - m) / D_k, and its clearance from pair l for
-     * (c_kl - m) / (D_k + D_l). The validator advances by the smallest such step until it reaches the end,
-     * or finds a clearance at or below the margin (a collision, or too close to certify). There is no
-     * resolution parameter to get wrong: the step comes from the geometry.
+     * rate. At fraction u the exact clearance c of pair k from bounds and obstacles therefore stays above
+     * m / 2 (m the checker's safety margin) for every fraction up to u + (c - m / 2) / D_k, and its clearance
+     * from pair l for (c_kl - m / 2) / (D_k + D_l). The validator advances by the smallest such step until it
+     * reaches the end, or finds a clearance at or below m (a collision, or too close to certify). Aiming the
+     * steps below the failure threshold makes an approach to an obstacle end after finitely many steps
+     * instead of creeping towards it. There is no resolution parameter to get wrong: the step comes from the
+     * geometry, and every instant of an accepted motion is at least m / 2 clear.
      *
      * const and thread-safe apart from OMPL's valid/invalid counters; no allocation, no logging.
      */
