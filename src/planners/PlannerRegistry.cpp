@@ -1,9 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include <twinmcs/planners/PlannerRegistry.h>
 
-#include <ompl/geometric/planners/est/BiEST.h>
-#include <ompl/geometric/planners/est/EST.h>
-#include <ompl/geometric/planners/fmt/FMT.h>
 #include <ompl/geometric/planners/informedtrees/BITstar.h>
 #include <ompl/geometric/planners/kpiece/BKPIECE1.h>
 #include <ompl/geometric/planners/kpiece/KPIECE1.h>
@@ -18,7 +15,6 @@
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 #include <ompl/geometric/planners/rrt/TRRT.h>
-#include <ompl/geometric/planners/sbl/SBL.h>
 #include <ompl/util/Exception.h>
 
 #include <memory>
@@ -50,12 +46,8 @@ namespace twinmcs
             registry.add(ompl<og::LazyPRM>("lazyprm", "OMPL Lazy PRM: roadmap with lazy collision checking (Bohlin & Kavraki 2000)", false));
             registry.add(ompl<og::LazyPRMstar>("lazyprmstar", "OMPL Lazy PRM*", true));
             registry.add(ompl<og::BITstar>("bitstar", "OMPL BIT*: batch informed trees (Gammell et al. 2015), rejection-sampled informed set", true));
-            registry.add(ompl<og::FMT>("fmt", "OMPL FMT*: fast marching tree (Janson et al. 2015)", true));
-            registry.add(ompl<og::EST>("est", "OMPL EST: expansive space trees (Hsu et al. 1997)", false));
-            registry.add(ompl<og::BiEST>("biest", "OMPL bidirectional EST", false));
             registry.add(ompl<og::KPIECE1>("kpiece", "OMPL KPIECE: projection-based exploration (Sucan & Kavraki 2009)", false));
             registry.add(ompl<og::BKPIECE1>("bkpiece", "OMPL bidirectional KPIECE", false));
-            registry.add(ompl<og::SBL>("sbl", "OMPL SBL: single-query bidirectional lazy planner (Sanchez & Latombe 2001)", false));
             registry.add(ompl<og::LBTRRT>("lbtrrt", "OMPL LBT-RRT: lower-bound tree RRT, near-optimal (Salzman & Halperin 2014)", true));
             registry.add(ompl<og::TRRT>("trrt", "OMPL T-RRT: transition-based RRT (Jaillet et al. 2010)", false));
             registry.add(ompl<og::BiTRRT>("bitrrt", "OMPL bidirectional T-RRT", false));

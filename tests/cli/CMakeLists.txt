@@ -4,3 +4,5 @@ twinmcs_add_test(test_cli_plan_command SOURCES test_plan_command.cpp LIBS twinmc
 twinmcs_add_test(test_cli_planners_on_paper_scenarios SOURCES test_planners_on_paper_scenarios.cpp
   LIBS twinmcs Boost::filesystem)
 set_tests_properties(test_cli_planners_on_paper_scenarios PROPERTIES TIMEOUT 900)
+twinmcs_add_test(test_cli_validate_and_render_commands SOURCES test_validate_and_render_commands.cpp
+  LIBS twinmcs Boost::filesystem)

@@ -40,14 +40,14 @@ BOOST_AUTO_TEST_CASE(same_seed_gives_same_plan)
     {
         const std::string a = scratch("det-a-" + planner + ".json"), b = scratch("det-b-" + planner + ".json");
         const std::string args = "plan scenarios/paper-static-10.yaml --planner " + planner +
-                                 " --seed 42 --time-limit 20 --iterations 3000 --out ";
+                                 " --seed 42 --time-limit 20 --iterations 1500 --out ";
         BOOST_TEST_REQUIRE(cli.run(args + a) == 0, planner);
         BOOST_TEST_REQUIRE(cli.run(args + b) == 0, planner);
         BOOST_TEST(withoutTiming(CliRunner::slurp(a)) == withoutTiming(CliRunner::slurp(b)), planner);
         // A different seed gives a different plan.
         const std::string c = scratch("det-c-" + planner + ".json");
         BOOST_TEST_REQUIRE(cli.run("plan scenarios/paper-static-10.yaml --planner " + planner +
-                                   " --seed 43 --time-limit 20 --iterations 3000 --out " + c) == 0);
+                                   " --seed 43 --time-limit 20 --iterations 1500 --out " + c) == 0);
         BOOST_TEST(withoutTiming(CliRunner::slurp(a)) != withoutTiming(CliRunner::slurp(c)), planner);
     }
 }

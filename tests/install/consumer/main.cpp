@@ -19,7 +19,7 @@ int main()
         {twinmcs::Obstacle::circle(Vec2(100, 50), 20)},
         {twinmcs::PairSpec("pair1", {Vec2(20, 50), Vec2(40, 50)}, {Vec2(160, 50), Vec2(180, 50)})});
     const twinmcs::ScenarioSetup setup(scenario);
-    auto planner = std::make_shared<ompl::geometric::RRTConnect>(setup.spaceInformation());
+    const ompl::base::PlannerPtr planner = std::make_shared<ompl::geometric::RRTConnect>(setup.spaceInformation());
     planner->setProblemDefinition(setup.makeProblemDefinition());
     planner->setup();
     const ompl::base::PlannerStatus status = planner->solve(10.0);
