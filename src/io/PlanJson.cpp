@@ -1,18 +1,16 @@
 // SPDX-License-Identifier: BSD-3-Clause
+#include <twinmcs/io/AtomicFile.h>
 #include <twinmcs/io/PlanJson.h>
 
 #include <nlohmann/json.hpp>
 
-#include <atomic>
 #include <cerrno>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <fcntl.h>
 #include <fstream>
 #include <set>
 #include <sstream>
-#include <unistd.h>
 #include <utility>
 #include <vector>
 
@@ -278,39 +276,7 @@ namespace twinmcs
             }
         }
 
-        std::string systemError(int error)
-        {
-            return std::strerror(error);
-        }
-
-        // Writes all of `text` to `fd`; false (with errno set) on failure.
-        bool writeAll(int fd, const std::string &text)
-        {
-            const char *data = text.data();
-            std::size_t left = text.size();
-            while (left > 0)
-            {
-                const ssize_t written = ::write(fd, data, left);
-                if (written < 0)
-                {
-                    if (errno == EINTR)
-                        continue;
-                    return false;
-                }
-                data += written;
-                left -= static_cast<std::size_t>(written);
-            }
-            return true;
-        }
     }  // namespace
-
-    PlanError::PlanError(std::string file, std::string keyPath, std::string reason)
-      : ompl::Exception(keyPath.empty() ? file + ": " + reason : file + ": " + keyPath + ": " + reason)
-      , file_(std::move(file))
-      , keyPath_(std::move(keyPath))
-      , reason_(std::move(reason))
-    {
-    }
 
     std::string writePlanJson(const Plan &plan)
     {
@@ -366,42 +332,7 @@ namespace twinmcs
 
     void writePlanFile(const Plan &plan, const std::string &path)
     {
-        const std::string text = writePlanJson(plan);
-        const std::size_t slash = path.rfind('/');
-        const std::string dir = slash == std::string::npos ? "" : path.substr(0, slash + 1);
-        const std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
-        if (base.empty())
-            throw ompl::Exception("writePlanFile", path + ": not a file name");
-
-        static std::atomic<unsigned> counter{0};
-        std::string temp;
-        int fd = -1;
-        for (int attempt = 0; attempt < 100 && fd < 0; ++attempt)
-        {
-            temp = dir + "." + base + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++);
-            fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-            if (fd < 0 && errno != EEXIST)
-                break;
-        }
-        if (fd < 0)
-            throw ompl::Exception("writePlanFile", path + ": cannot create a temporary file: " + systemError(errno));
-
-        const bool written = writeAll(fd, text) && ::fsync(fd) == 0;
-        const int writeErrno = errno;
-        const bool closed = ::close(fd) == 0;
-        if (!written || !closed)
-        {
-            const int error = written ? errno : writeErrno;
-            ::unlink(temp.c_str());
-            throw ompl::Exception("writePlanFile", path + ": cannot write: " + systemError(error));
-        }
-        if (::rename(temp.c_str(), path.c_str()) != 0)
-        {
-            const int error = errno;
-            ::unlink(temp.c_str());
-            throw ompl::Exception("writePlanFile", path + ": cannot rename the temporary file into place: " +
-                                                       systemError(error));
-        }
+        writeFileAtomically(path, writePlanJson(plan), "writePlanFile");
     }
 
     Plan readPlanJson(const std::string &text, const std::string &sourceName)
@@ -416,7 +347,7 @@ namespace twinmcs
     {
         std::ifstream in(path, std::ios::binary);
         if (!in)
-            throw PlanError(path, "", "cannot open: " + systemError(errno));
+            throw PlanError(path, "", std::string("cannot open: ") + std::strerror(errno));
         in.seekg(0, std::ios::end);
         const std::streamoff size = in.tellg();
         if (size < 0)

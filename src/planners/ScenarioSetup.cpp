@@ -56,24 +56,27 @@ namespace twinmcs
         si_->setup();
     }
 
-    ompl::base::ScopedState<> ScenarioSetup::startState() const
+    ompl::base::ScopedState<> ScenarioSetup::jointState(bool start) const
     {
         ompl::base::ScopedState<> state(si_);
         PairStateView::Poses poses;
         for (std::size_t k = 0; k < scenario_.pairs().size(); ++k)
-            poses[k] = PairPose::fromPlacement(scenario_.pairs()[k].start());
+        {
+            const PairSpec &pair = scenario_.pairs()[k];
+            poses[k] = PairPose::fromPlacement(start ? pair.start() : pair.goal());
+        }
         view_.write(poses, state.get());
         return state;
     }
 
+    ompl::base::ScopedState<> ScenarioSetup::startState() const
+    {
+        return jointState(true);
+    }
+
     ompl::base::ScopedState<> ScenarioSetup::goalState() const
     {
-        ompl::base::ScopedState<> state(si_);
-        PairStateView::Poses poses;
-        for (std::size_t k = 0; k < scenario_.pairs().size(); ++k)
-            poses[k] = PairPose::fromPlacement(scenario_.pairs()[k].goal());
-        view_.write(poses, state.get());
-        return state;
+        return jointState(false);
     }
 
     ompl::base::ProblemDefinitionPtr ScenarioSetup::makeProblemDefinition() const

@@ -4,7 +4,7 @@
 #include <twinmcs/model/ModelError.h>
 #include <twinmcs/model/PairTrajectory.h>
 
-#include "AtomicFile.h"
+#include <twinmcs/io/AtomicFile.h>
 
 #include <ompl/util/Exception.h>
 

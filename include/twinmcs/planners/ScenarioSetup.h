@@ -65,6 +65,9 @@ namespace twinmcs
         void addMetrics(Plan &plan) const;
 
     private:
+        /** The joint start (start = true) or goal state. */
+        ompl::base::ScopedState<> jointState(bool start) const;
+
         Scenario scenario_;
         std::shared_ptr<const CollisionWorld> world_;
         ompl::base::StateSpacePtr space_;

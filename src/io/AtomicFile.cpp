@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "AtomicFile.h"
+#include <twinmcs/io/AtomicFile.h>
 
 #include <ompl/util/Exception.h>
 
