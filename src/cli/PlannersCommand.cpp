@@ -19,7 +19,8 @@ namespace twinmcs
             std::cerr << "twinmcs planners: takes no arguments\n";
             return kExitUsage;
         }
-        ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+        // Reading some deprecated parameters (BIT*'s) makes OMPL warn; the listing is not the place for that.
+        ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
         // A small space so that each planner can be built and asked for its parameters.
         auto space = std::make_shared<StickPairStateSpace>(20.0, 0.5, 15.0);
         space->setCenterBounds(0.0, 0.0, 100.0, 100.0);

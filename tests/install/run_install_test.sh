@@ -10,5 +10,6 @@ cmake -S "$consumer" -B "$work/build" -DCMAKE_PREFIX_PATH="$work/prefix" -DCMAKE
 cmake --build "$work/build" >/dev/null
 "$work/build/consumer"
 # The installed command-line tool runs from its prefix too.
-"$work/prefix/bin/twinmcs" planners | grep -q '^rrtconnect '
+listing="$("$work/prefix/bin/twinmcs" planners)"
+grep -q '^rrtconnect ' <<<"$listing"
 echo "install test: consumer built and ran against $work/prefix"
