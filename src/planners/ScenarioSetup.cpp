@@ -8,6 +8,7 @@
 
 
 #include <algorithm>
+#include <boost/math/constants/constants.hpp>
 #include <cmath>
 
 namespace twinmcs
@@ -40,6 +41,15 @@ namespace twinmcs
             const double sMax = std::max(a.separation, b.separation);
             const double rigid = std::hypot(0.5 * sMax * turn, 0.5 * (b.separation - a.separation));
             return ((b.center - a.center).norm() + rigid) / maxSpeed;
+        }
+
+        // True if a turns by about half a turn to b: written as robot placements, whose headings are
+        // recomputed with rounding, the shorter arc could then come out the other way round than the one
+        // the motion was certified on (OMPL's, on the state's own headings).
+        bool isHalfTurn(const PairPose &a, const PairPose &b)
+        {
+            constexpr double kPi = boost::math::constants::pi<double>();
+            return std::abs(PairTrajectory::headingDelta(a.heading, b.heading)) > kPi - 1e-6;
         }
     }  // namespace
 
@@ -131,7 +141,14 @@ namespace twinmcs
         for (std::size_t k = 0; k < n; ++k)
             pairs[k].name = scenario_.pairs()[k].name();
         const double maxSpeed = scenario_.robot().maxSpeed();
-        PairStateView::Poses previous, current;
+        PairStateView::Poses previous, current, middle;
+        const auto write = [&](double time, const PairStateView::Poses &poses) {
+            for (std::size_t k = 0; k < n; ++k)
+            {
+                const Vec2 i = poses[k].robotI(), j = poses[k].robotJ();
+                pairs[k].waypoints.push_back({time, i.x(), i.y(), j.x(), j.y()});
+            }
+        };
         double t = 0.0;
         for (std::size_t s = 0; s < path.getStateCount(); ++s)
         {
@@ -139,17 +156,24 @@ namespace twinmcs
             if (s > 0)
             {
                 double duration = 0.0;
+                bool halfTurn = false;
                 for (std::size_t k = 0; k < n; ++k)
+                {
                     duration = std::max(duration, segmentDuration(previous[k], current[k], maxSpeed));
+                    halfTurn = halfTurn || isHalfTurn(previous[k], current[k]);
+                }
                 if (duration <= 0.0)
                     continue;
+                // A half turn gets the waypoint halfway along the motion, which pins the way round.
+                if (halfTurn)
+                {
+                    for (std::size_t k = 0; k < n; ++k)
+                        middle[k] = PairTrajectory::interpolate(previous[k], current[k], 0.5);
+                    write(t + 0.5 * duration, middle);
+                }
                 t += duration;
             }
-            for (std::size_t k = 0; k < n; ++k)
-            {
-                const Vec2 i = current[k].robotI(), j = current[k].robotJ();
-                pairs[k].waypoints.push_back({t, i.x(), i.y(), j.x(), j.y()});
-            }
+            write(t, current);
             previous = current;
         }
         return pairs;

@@ -55,9 +55,11 @@ namespace twinmcs
         for (unsigned int step = 0; step < maxSteps_; ++step)
         {
             for (std::size_t k = 0; k < n; ++k)
-                at[k] = PairTrajectory::interpolate(from[k], to[k], u);
+                at[k] = u >= 1.0 ? to[k] : PairTrajectory::interpolate(from[k], to[k], u);
             double advance = std::numeric_limits<double>::infinity();
             const double remaining = 1.0 - u;
+            // A lower bound on the clearances of the end state.
+            double atEnd = std::numeric_limits<double>::infinity();
             for (std::size_t k = 0; k < n; ++k)
             {
                 // Clearance beyond what finishing the motion needs does not matter: cap the query there.
@@ -66,6 +68,7 @@ namespace twinmcs
                     return certified;
                 if (bound[k] > 0.0)
                     advance = std::min(advance, (c - target) / bound[k]);
+                atEnd = std::min(atEnd, c - bound[k] * remaining);
                 for (std::size_t m = k + 1; m < n; ++m)
                 {
                     const double relative = bound[k] + bound[m];
@@ -74,12 +77,21 @@ namespace twinmcs
                         return certified;
                     if (relative > 0.0)
                         advance = std::min(advance, (cp - target) / relative);
+                    atEnd = std::min(atEnd, cp - relative * remaining);
                 }
             }
             certified = u;
             if (advance >= remaining)
-                return 1.0;
-            u += advance;
+            {
+                // The rest of the motion is certified, but the end state must also be valid (above the
+                // margin): OMPL's planners add the end of an accepted motion to their trees unchecked. When
+                // the bound does not show it, check the end state itself in one more step.
+                if (atEnd > margin)
+                    return 1.0;
+                u = 1.0;
+            }
+            else
+                u += advance;
         }
         return certified;
     }

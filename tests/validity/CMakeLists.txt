@@ -1,3 +1,4 @@
 # SPDX-License-Identifier: BSD-3-Clause
 twinmcs_add_test(test_validity_certified_motion_validator SOURCES test_certified_motion_validator.cpp LIBS twinmcs_planners)
 twinmcs_add_test(test_validity_plan_validator SOURCES test_plan_validator.cpp LIBS twinmcs_validity twinmcs_io)
+twinmcs_add_test(test_validity_cross_check SOURCES test_cross_check.cpp LIBS twinmcs_planners)

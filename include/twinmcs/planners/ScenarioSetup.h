@@ -57,7 +57,8 @@ namespace twinmcs
         /**
          * The path as plan pairs (FORMATS.md section 2): one waypoint per path state, timed so that no robot
          * centre exceeds robot.max_speed (see docs/architecture.md for the bound), segments where nothing
-         * moves dropped.
+         * moves dropped. A segment in which a pair turns by (about) half a turn also gets the waypoint
+         * halfway along it, so that the plan turns the same way round as the motion that was certified.
          */
         std::vector<PlanPair> toPlanPairs(const ompl::geometric::PathGeometric &path) const;
 

@@ -23,7 +23,9 @@ namespace twinmcs
      * reaches the end, or finds a clearance at or below m (a collision, or too close to certify). Aiming the
      * steps below the failure threshold makes an approach to an obstacle end after finitely many steps
      * instead of creeping towards it. There is no resolution parameter to get wrong: the step comes from the
-     * geometry, and every instant of an accepted motion is at least m / 2 clear.
+     * geometry, and every instant of an accepted motion is at least m / 2 clear. The end state of an accepted
+     * motion is also valid (clearance above m), as OMPL's planners expect: when the step bound does not show
+     * that, the end state is checked in one more step.
      *
      * const and thread-safe apart from OMPL's valid/invalid counters; no allocation, no logging.
      */
