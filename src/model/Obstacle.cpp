@@ -3,6 +3,7 @@
 
 #include "Checks.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace twinmcs
@@ -30,6 +31,11 @@ namespace twinmcs
         // True if the closed segments ab and cd share a point.
         bool segmentsTouch(const Vec2 &a, const Vec2 &b, const Vec2 &c, const Vec2 &d)
         {
+            // Segments whose bounding boxes are apart cannot meet. Checked first because for nearly collinear
+            // segments (two collinear edges of a rotated polygon) the orientation signs are rounding noise.
+            if (std::max(a.x(), b.x()) < std::min(c.x(), d.x()) || std::max(c.x(), d.x()) < std::min(a.x(), b.x()) ||
+                std::max(a.y(), b.y()) < std::min(c.y(), d.y()) || std::max(c.y(), d.y()) < std::min(a.y(), b.y()))
+                return false;
             const int o1 = orientation(a, b, c), o2 = orientation(a, b, d);
             const int o3 = orientation(c, d, a), o4 = orientation(c, d, b);
             if (o1 != o2 && o3 != o4)

@@ -57,6 +57,31 @@ BOOST_AUTO_TEST_CASE(polygons_must_be_simple)
                           [](const ModelError &e) { return fieldIs(e, "points", "crosses itself"); });
 }
 
+BOOST_AUTO_TEST_CASE(rotated_polygons_with_collinear_edges_stay_simple)
+{
+    // A U whose two top edges lie on one line: rotated and scaled, rounding must not make them cross.
+    const std::vector<Vec2> u{Vec2(0, 0), Vec2(10, 0), Vec2(10, 10), Vec2(7, 10), Vec2(7, 3), Vec2(3, 3), Vec2(3, 10), Vec2(0, 10)};
+    int refused = 0;
+    for (int k = 0; k < 4000; ++k)
+    {
+        const double angle = 0.0017 * k, scale = 1.0 + 0.01 * k;
+        const Vec2 offset(23.8 + 0.1 * k, 288.0 - 0.05 * k);
+        std::vector<Vec2> points;
+        for (const Vec2 &p : u)
+            points.push_back(offset + scale * Vec2(std::cos(angle) * p.x() - std::sin(angle) * p.y(),
+                                                   std::sin(angle) * p.x() + std::cos(angle) * p.y()));
+        try
+        {
+            Obstacle::polygon(points);
+        }
+        catch (const ModelError &)
+        {
+            ++refused;
+        }
+    }
+    BOOST_TEST(refused == 0);
+}
+
 BOOST_AUTO_TEST_CASE(rectangle_outline_is_rotated_ccw)
 {
     const Obstacle r = Obstacle::rectangle(Vec2(10, 20), Vec2(4, 2), M_PI / 2);

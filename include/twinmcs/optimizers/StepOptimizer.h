@@ -1,0 +1,67 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <cstddef>
+#include <functional>
+#include <memory>
+#include <vector>
+
+namespace twinmcs
+{
+    /**
+     * One per-step search problem: minimise `fitness` over the box [lower, upper] (one entry per decision
+     * variable, e.g. the next centres of a pair's two robots, px). An optimiser sees the box, the fitness and
+     * its budget, nothing else: that is what makes CS, MCS, ICFA and ABCO interchangeable and comparable at
+     * equal cost.
+     */
+    struct StepProblem
+    {
+        /** Lower corner of the box, one entry per variable. */
+        std::vector<double> lower;
+        /** Upper corner of the box (upper[k] >= lower[k]). */
+        std::vector<double> upper;
+        /** The current decision (inside the box): the habitat the first nests are laid around. */
+        std::vector<double> initial;
+        /** The value to minimise; may return a large penalty for infeasible points, never NaN. */
+        std::function<double(const std::vector<double> &)> fitness;
+    };
+
+    /** What an optimiser found. */
+    struct StepResult
+    {
+        /** The best point found (inside the box). */
+        std::vector<double> best;
+        /** Its fitness. */
+        double fitness{0.0};
+        /** Fitness evaluations made. */
+        std::size_t evaluations{0};
+        /** Iterations (generations) completed. */
+        std::size_t iterations{0};
+        /** True if the termination condition stopped the search before its iteration budget. */
+        bool interrupted{false};
+    };
+
+    /** A per-step optimiser (cuckoo search, modified cuckoo search, ...). */
+    class StepOptimizer
+    {
+    public:
+        virtual ~StepOptimizer() = default;
+
+        /** A short name, e.g. "CS". */
+        virtual const char *name() const = 0;
+
+        /**
+         * Minimises problem.fitness over the box. Polls `ptc` inside its iteration loop and returns the best so
+         * far (interrupted = true) as soon as it fires. Draws all randomness from `rng`, so the same seed gives
+         * the same result. const: the optimiser's parameters are not changed by a search.
+         * @throws ompl::Exception if the box and initial point have different sizes, or lower > upper.
+         */
+        virtual StepResult minimize(const StepProblem &problem, ompl::RNG &rng,
+                                    const ompl::base::PlannerTerminationCondition &ptc) const = 0;
+    };
+
+    using StepOptimizerPtr = std::shared_ptr<StepOptimizer>;
+}  // namespace twinmcs

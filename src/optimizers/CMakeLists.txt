@@ -1,0 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
+twinmcs_add_component(optimizers
+  SOURCES LevyFlight.cpp CuckooSearch.cpp ModifiedCuckooSearch.cpp OptimizerSupport.cpp
+  PUBLIC_DEPS ompl::ompl)

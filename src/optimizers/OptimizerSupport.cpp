@@ -1,0 +1,116 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "OptimizerSupport.h"
+
+#include <ompl/util/Exception.h>
+
+#include <cmath>
+#include <sstream>
+#include <utility>
+
+namespace twinmcs::detail
+{
+    std::string formatValue(double value)
+    {
+        std::ostringstream out;
+        out.precision(12);
+        out << value;
+        return out.str();
+    }
+
+    std::size_t checkProblem(const StepProblem &problem, const char *who)
+    {
+        const std::size_t dim = problem.lower.size();
+        if (dim == 0)
+        {
+            throw ompl::Exception(who, "the problem has no variables");
+        }
+        if (problem.upper.size() != dim || problem.initial.size() != dim)
+        {
+            throw ompl::Exception(who, "lower, upper and initial must have the same size, given " +
+                                           std::to_string(dim) + ", " + std::to_string(problem.upper.size()) +
+                                           " and " + std::to_string(problem.initial.size()));
+        }
+        for (std::size_t k = 0; k < dim; ++k)
+        {
+            const double lo = problem.lower[k];
+            const double hi = problem.upper[k];
+            if (!std::isfinite(lo) || !std::isfinite(hi) || lo > hi)
+            {
+                throw ompl::Exception(who, "variable " + std::to_string(k) +
+                                               " needs finite bounds with lower <= upper, given [" +
+                                               formatValue(lo) + ", " + formatValue(hi) + "]");
+            }
+            if (!std::isfinite(problem.initial[k]))
+            {
+                throw ompl::Exception(who, "initial[" + std::to_string(k) + "] must be finite, given " +
+                                               formatValue(problem.initial[k]));
+            }
+        }
+        if (!problem.fitness)
+        {
+            throw ompl::Exception(who, "the problem has no fitness function");
+        }
+        return dim;
+    }
+
+    Population::Population(std::size_t n, std::size_t dim)
+      : nests(n, std::vector<double>(dim)), fitness(n, 0.0), eggs(n, std::vector<double>(dim))
+    {
+    }
+
+    bool Population::initialize(const StepProblem &problem, ompl::RNG &rng, Evaluator &evaluator)
+    {
+        const std::size_t dim = problem.lower.size();
+        best = 0;
+        for (std::size_t i = 0; i < nests.size(); ++i)
+        {
+            std::vector<double> &x = nests[i];
+            for (std::size_t k = 0; k < dim; ++k)
+            {
+                x[k] = i == 0 ? clip(problem.initial[k], problem.lower[k], problem.upper[k], problem.lower[k]) :
+                                rng.uniformReal(problem.lower[k], problem.upper[k]);
+            }
+            if (i == 0)
+            {
+                fitness[i] = evaluator.evaluateNow(x);
+            }
+            else if (!evaluator.evaluate(x, fitness[i]))
+            {
+                return false;
+            }
+            if (fitness[i] < fitness[best])
+            {
+                best = i;
+            }
+        }
+        return true;
+    }
+
+    bool Population::replaceWhereNotWorse(Evaluator &evaluator)
+    {
+        for (std::size_t i = 0; i < nests.size(); ++i)
+        {
+            double value = 0.0;
+            if (!evaluator.evaluate(eggs[i], value))
+            {
+                return false;
+            }
+            if (value <= fitness[i])
+            {
+                std::swap(nests[i], eggs[i]);
+                fitness[i] = value;
+                if (value < fitness[best])
+                {
+                    best = i;
+                }
+            }
+        }
+        return true;
+    }
+
+    void Population::report(StepResult &result) const
+    {
+        result.best = nests[best];
+        result.fitness = fitness[best];
+    }
+}  // namespace twinmcs::detail

@@ -1,0 +1,105 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+#include <twinmcs/optimizers/StepOptimizer.h>
+
+#include <cmath>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+// Internal helpers shared by the optimisers of this component; not installed.
+namespace twinmcs::detail
+{
+    /** A value for an error message: up to 12 significant digits, "nan" and "inf" as such. */
+    std::string formatValue(double value);
+
+    /**
+     * Checks a problem before a search.
+     * @return the number of variables.
+     * @throws ompl::Exception prefixed with `who` if there are no variables, the box and the initial point
+     *         have different sizes, a bound is not finite, lower > upper, the initial point is not finite, or
+     *         the fitness is empty.
+     */
+    std::size_t checkProblem(const StepProblem &problem, const char *who);
+
+    /** `value` clipped to [lower, upper]; `fallback` if `value` is NaN. */
+    inline double clip(double value, double lower, double upper, double fallback)
+    {
+        if (std::isnan(value))
+        {
+            return fallback;
+        }
+        return value < lower ? lower : (value > upper ? upper : value);
+    }
+
+    /**
+     * Counts fitness evaluations into a result and polls the termination condition before each one, so a
+     * search stops within one evaluation of the condition firing.
+     */
+    class Evaluator
+    {
+    public:
+        Evaluator(const StepProblem &problem, const ompl::base::PlannerTerminationCondition &ptc,
+                  StepResult &result)
+          : problem_(problem), ptc_(ptc), result_(result)
+        {
+        }
+
+        /** Evaluates `x` unconditionally (the initial point, so that every search has a result). */
+        double evaluateNow(const std::vector<double> &x)
+        {
+            ++result_.evaluations;
+            return problem_.fitness(x);
+        }
+
+        /**
+         * Evaluates `x` into `value` unless the termination condition has fired.
+         * @return false (and marks the result interrupted, evaluating nothing) if it has fired.
+         */
+        bool evaluate(const std::vector<double> &x, double &value)
+        {
+            if (ptc_())
+            {
+                result_.interrupted = true;
+                return false;
+            }
+            value = evaluateNow(x);
+            return true;
+        }
+
+    private:
+        const StepProblem &problem_;
+        const ompl::base::PlannerTerminationCondition &ptc_;
+        StepResult &result_;
+    };
+
+    /** The nests of one search and their eggs: buffers allocated once per minimize() call. */
+    struct Population
+    {
+        /** n nests of `dim` variables each. */
+        Population(std::size_t n, std::size_t dim);
+
+        /**
+         * Lays the first nests: nest 0 is the problem's initial point clipped onto the box (evaluated even if
+         * the condition has fired), the others are uniform in the box.
+         * @return false if the condition fired before every nest was evaluated.
+         */
+        bool initialize(const StepProblem &problem, ompl::RNG &rng, Evaluator &evaluator);
+
+        /**
+         * Evaluates every egg in nest order and keeps it where it is not worse (<=) than its nest, updating
+         * the best. @return false if the condition fired (the remaining eggs are not evaluated).
+         */
+        bool replaceWhereNotWorse(Evaluator &evaluator);
+
+        /** Writes the best nest and its fitness into `result`. */
+        void report(StepResult &result) const;
+
+        std::vector<std::vector<double>> nests;
+        std::vector<double> fitness;
+        std::vector<std::vector<double>> eggs;
+        /** Index of the best nest among the evaluated ones. */
+        std::size_t best{0};
+    };
+}  // namespace twinmcs::detail

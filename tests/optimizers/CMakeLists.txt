@@ -1,0 +1,5 @@
+# SPDX-License-Identifier: BSD-3-Clause
+twinmcs_add_test(test_optimizers_levy_flight SOURCES test_levy_flight.cpp LIBS twinmcs_optimizers)
+twinmcs_add_test(test_optimizers_cuckoo_search SOURCES test_cuckoo_search.cpp LIBS twinmcs_optimizers)
+twinmcs_add_test(test_optimizers_modified_cuckoo_search SOURCES test_modified_cuckoo_search.cpp
+  LIBS twinmcs_optimizers)
