@@ -188,6 +188,67 @@ namespace twinmcs
         return best;
     }
 
+    void CollisionWorld::visitObstaclesWithin(const PairPose &pose, double t, double radius,
+                                              ObstacleCallback callback, void *context) const
+    {
+        if (!(radius > 0.0))
+        {
+            return;
+        }
+        const PairShape shape = shapeOf(pair_, pose);
+        const double r = pair_.robotRadius();
+        // The pieces of one obstacle are contiguous in pieces_ (static and moving ones apart), so the obstacle
+        // of piece k is reported by its lowest-index piece within the radius, with the minimum over its pieces.
+        const auto distanceTo = [&](std::size_t k) {
+            const ConvexPiece &piece = pieces_[k];
+            if (k < staticPieceCount_)
+            {
+                if (boxDistance(shape.lo, shape.hi, piece.aabbMin(), piece.aabbMax()) >= radius)
+                {
+                    return radius;
+                }
+                return pieceDistance(shape, r, piece);
+            }
+            const Vec2 back = -piece.motion().displacementAt(t);
+            if (boxDistance(shape.lo + back, shape.hi + back, piece.aabbMin(), piece.aabbMax()) >= radius)
+            {
+                return radius;
+            }
+            return pieceDistance(translated(shape, back), r, piece);
+        };
+        const auto report = [&](std::size_t k) {
+            const double dk = distanceTo(k);
+            if (dk >= radius)
+            {
+                return;
+            }
+            const std::size_t o = pieces_[k].obstacle();
+            const std::size_t groupBegin = k < staticPieceCount_ ? 0 : staticPieceCount_;
+            const std::size_t groupEnd = k < staticPieceCount_ ? staticPieceCount_ : pieces_.size();
+            for (std::size_t m = k; m > groupBegin && pieces_[m - 1].obstacle() == o; --m)
+            {
+                if (distanceTo(m - 1) < radius)
+                {
+                    return;
+                }
+            }
+            double best = dk;
+            for (std::size_t m = k + 1; m < groupEnd && pieces_[m].obstacle() == o; ++m)
+            {
+                best = std::min(best, distanceTo(m));
+            }
+            callback(context, o, best);
+        };
+        broadphase_->forEachNear(shape.lo, shape.hi, radius, [&](std::size_t k) {
+            report(k);
+            return true;
+        });
+        for (std::size_t k = staticPieceCount_; k < pieces_.size(); ++k)
+        {
+            report(k);
+        }
+    }
+
     double CollisionWorld::boundsClearance(const PairPose &pose) const
     {
         const Vec2 lo(bounds_.xmin(), bounds_.ymin());

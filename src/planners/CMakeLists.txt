@@ -1,4 +1,5 @@
 # SPDX-License-Identifier: BSD-3-Clause
 twinmcs_add_component(planners
   SOURCES PlannerRegistry.cpp RejectionPathLengthObjective.cpp ScenarioSetup.cpp ScenarioPlanner.cpp
-  PUBLIC_DEPS twinmcs_validity twinmcs_metrics twinmcs_state_spaces twinmcs_collision twinmcs_model ompl::ompl)
+    StepFitness.cpp StepwisePlanner.cpp TwinMCS.cpp CuckooSearchPlanner.cpp
+  PUBLIC_DEPS twinmcs_optimizers twinmcs_validity twinmcs_metrics twinmcs_state_spaces twinmcs_collision twinmcs_model ompl::ompl)

@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
+#include <twinmcs/planners/CuckooSearchPlanner.h>
 #include <twinmcs/planners/PlannerRegistry.h>
+#include <twinmcs/planners/TwinMCS.h>
 
 #include <ompl/geometric/planners/informedtrees/BITstar.h>
 #include <ompl/geometric/planners/kpiece/BKPIECE1.h>
@@ -27,7 +29,7 @@ namespace twinmcs
         template <typename PlannerT>
         PlannerInfo ompl(std::string name, std::string description, bool optimizing)
         {
-            return {std::move(name), std::move(description), optimizing,
+            return {std::move(name), std::move(description), optimizing, true,
                     [](const ompl::base::SpaceInformationPtr &si) -> ompl::base::PlannerPtr {
                         return std::make_shared<PlannerT>(si);
                     }};
@@ -51,6 +53,14 @@ namespace twinmcs
             registry.add(ompl<og::LBTRRT>("lbtrrt", "OMPL LBT-RRT: lower-bound tree RRT, near-optimal (Salzman & Halperin 2014)", true));
             registry.add(ompl<og::TRRT>("trrt", "OMPL T-RRT: transition-based RRT (Jaillet et al. 2010)", false));
             registry.add(ompl<og::BiTRRT>("bitrrt", "OMPL bidirectional T-RRT", false));
+            registry.add({"twin-mcs", "Twin-MCS: step-wise modified cuckoo search (Sahu, Das & Kabat)", false, false,
+                          [](const ompl::base::SpaceInformationPtr &si) -> ompl::base::PlannerPtr {
+                              return std::make_shared<TwinMCS>(si);
+                          }});
+            registry.add({"cs", "CS: step-wise basic cuckoo search (Yang & Deb 2009), the paper's baseline", false,
+                          false, [](const ompl::base::SpaceInformationPtr &si) -> ompl::base::PlannerPtr {
+                              return std::make_shared<CuckooSearchPlanner>(si);
+                          }});
             return registry;
         }
     }  // namespace

@@ -142,7 +142,7 @@ namespace twinmcs
         else
         {
             auto &path = static_cast<ompl::geometric::PathGeometric &>(*pdef->getSolutionPath());
-            if (request.simplify && !info.optimizing)
+            if (request.simplify && info.simplify && !info.optimizing)
             {
                 ompl::geometric::PathGeometric simplified(path);
                 const double left = request.timeLimit - ompl::time::seconds(ompl::time::now() - started);

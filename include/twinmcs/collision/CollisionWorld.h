@@ -7,7 +7,9 @@
 #include <twinmcs/model/Obstacle.h>
 #include <twinmcs/model/WorldBounds.h>
 
+#include <cstddef>
 #include <memory>
+#include <type_traits>
 #include <vector>
 
 namespace twinmcs
@@ -60,10 +62,32 @@ namespace twinmcs
         /** min(obstacleClearance, boundsClearance): the pair's clearance from everything static or moving. */
         double clearance(const PairPose &pose, double t = 0.0, double cap = kNoCap) const;
 
+        /**
+         * Calls visit(obstacle, clearance) once for every scenario obstacle whose exact distance (px) from the
+         * pair at `pose` at time t (s) is below `radius` (px), with that distance (0 when touching or
+         * overlapping); a non-convex obstacle is reported once, with the minimum over its convex pieces.
+         * Uses the broadphase; allocation-free. The order of the visits is unspecified.
+         */
+        template <typename Visitor>
+        void forEachObstacleWithin(const PairPose &pose, double t, double radius, Visitor &&visit) const
+        {
+            using V = std::remove_reference_t<Visitor>;
+            visitObstaclesWithin(
+                pose, t, radius,
+                [](void *context, std::size_t obstacle, double clearance) {
+                    (*static_cast<V *>(context))(obstacle, clearance);
+                },
+                const_cast<void *>(static_cast<const void *>(&visit)));
+        }
+
         /** A cap meaning "no cap". */
         static constexpr double kNoCap = 1e300;
 
     private:
+        using ObstacleCallback = void (*)(void *context, std::size_t obstacle, double clearance);
+        void visitObstaclesWithin(const PairPose &pose, double t, double radius, ObstacleCallback callback,
+                                  void *context) const;
+
         WorldBounds bounds_;
         PairGeometry pair_;
         std::vector<ConvexPiece> pieces_;

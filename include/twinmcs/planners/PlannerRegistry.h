@@ -19,6 +19,11 @@ namespace twinmcs
         std::string description;
         /** True for asymptotically optimal (anytime) planners: they use all the time they are given. */
         bool optimizing{false};
+        /**
+         * True if planScenario may shorten the planner's path (non-optimising planners only). False for the
+         * step-wise planners: simplification would destroy the step structure the paper measures.
+         */
+        bool simplify{true};
         /** Makes a fresh planner for a space. */
         std::function<ompl::base::PlannerPtr(const ompl::base::SpaceInformationPtr &)> make;
     };

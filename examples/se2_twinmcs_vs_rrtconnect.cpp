@@ -1,0 +1,86 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// A plain OMPL problem, nothing twinmcs-specific but the planner: a point robot with a heading (SE(2)) in a
+// 100 x 100 square with two discs in the way, solved by TwinMCS and by RRT-Connect through SimpleSetup.
+//   example_se2_twinmcs_vs_rrtconnect [TIME_LIMIT_S]
+#include <twinmcs/planners/TwinMCS.h>
+
+#include <ompl/base/spaces/SE2StateSpace.h>
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <cmath>
+#include <iostream>
+#include <memory>
+#include <string>
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace
+{
+    // Clearance from two discs of radius 12 at (35, 40) and (65, 60), with exact distances.
+    class DiscsChecker : public ob::StateValidityChecker
+    {
+    public:
+        explicit DiscsChecker(const ob::SpaceInformationPtr &si) : ob::StateValidityChecker(si)
+        {
+            specs_.clearanceComputationType = ob::StateValidityCheckerSpecs::EXACT;
+        }
+        bool isValid(const ob::State *state) const override
+        {
+            return si_->satisfiesBounds(state) && clearance(state) > 0.0;
+        }
+        double clearance(const ob::State *state) const override
+        {
+            const auto *s = state->as<ob::SE2StateSpace::StateType>();
+            const double a = std::hypot(s->getX() - 35.0, s->getY() - 40.0) - 12.0;
+            const double b = std::hypot(s->getX() - 65.0, s->getY() - 60.0) - 12.0;
+            return std::min(a, b);
+        }
+    };
+
+    bool solveWith(og::SimpleSetup &ss, const ob::PlannerPtr &planner, double timeLimit)
+    {
+        ss.clear();
+        ss.setPlanner(planner);
+        const ob::PlannerStatus status = ss.solve(timeLimit);
+        std::cout << planner->getName() << ": " << status.asString();
+        if (ss.haveSolutionPath())
+            std::cout << ", " << ss.getSolutionPath().getStateCount() << " states, length "
+                      << ss.getSolutionPath().length();
+        std::cout << "\n";
+        return status == ob::PlannerStatus::EXACT_SOLUTION;
+    }
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    const double timeLimit = argc > 1 ? std::stod(argv[1]) : 5.0;
+    ompl::RNG::setSeed(3);
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+
+    auto space = std::make_shared<ob::SE2StateSpace>();
+    ob::RealVectorBounds bounds(2);
+    bounds.setLow(0.0);
+    bounds.setHigh(100.0);
+    space->setBounds(bounds);
+    og::SimpleSetup ss(space);
+    ss.setStateValidityChecker(std::make_shared<DiscsChecker>(ss.getSpaceInformation()));
+    ss.getSpaceInformation()->setStateValidityCheckingResolution(0.005);
+
+    ob::ScopedState<ob::SE2StateSpace> start(space), goal(space);
+    start->setXY(5.0, 5.0);
+    start->setYaw(0.0);
+    goal->setXY(95.0, 95.0);
+    goal->setYaw(1.0);
+    ss.setStartAndGoalStates(start, goal, 1.0);
+
+    auto twin = std::make_shared<twinmcs::TwinMCS>(ss.getSpaceInformation());
+    twin->setStepSize(5.0);
+    twin->setClearanceThreshold(3.0);
+    const bool twinSolved = solveWith(ss, twin, timeLimit);
+    const bool rrtSolved = solveWith(ss, std::make_shared<og::RRTConnect>(ss.getSpaceInformation()), timeLimit);
+    return twinSolved && rrtSolved ? 0 : 1;
+}

@@ -1,0 +1,217 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+#include <twinmcs/optimizers/StepOptimizer.h>
+#include <twinmcs/planners/StepFitness.h>
+#include <twinmcs/validity/PairStateView.h>
+
+#include <ompl/base/Planner.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <array>
+#include <atomic>
+#include <cstddef>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace twinmcs
+{
+    class PairValidityChecker;
+
+    /**
+     * The step-wise (local) planning scheme of the Konar group (Chakraborty, Konar et al., "Cooperative
+     * multi-robot path planning using differential evolution", 2009) that B. Sahu, P. K. Das and
+     * M. R. Kabat, "Multi-robot cooperation and path planning using modified cuckoo search", build on: the
+     * path grows from the start one step at a time. Each step a per-step optimiser (a StepOptimizer: CS,
+     * MCS, ...) chooses the next state inside the step window by minimising StepFitness; the motion
+     * validator (si->checkMotion, certified on robot pairs) checks the move, and the pair(s) move.
+     *
+     * Two ways to read a problem:
+     * - Robot pairs (a StickPairStateSpace or MultiPairStateSpace whose checker is a PairValidityChecker,
+     *   with a goal that can be sampled, e.g. a GoalState): the decision is the next centres of both robots
+     *   of every pair (4 numbers a pair, all pairs jointly), in the box of +-step_size px per coordinate
+     *   around the current centres. A decision becomes a state by setting the stick through the two
+     *   proposed centres, its separation projected into [length - tol, length + tol] (project_separation;
+     *   off: a proposal outside the tolerance is rejected), and scaling the motion so that the robot that
+     *   moves most moves exactly step_size (full_step, the paper's "move with the same velocity"; off: at
+     *   most step_size). A pair whose goal is within one step is sent straight to it.
+     * - Any other space whose states have real coordinates (copyToReals/copyFromReals): the decision is the
+     *   coordinates within +-step_size each, scaled so that the state-space distance moved is step_size
+     *   (full_step) or at most step_size, then enforceBounds; the goal term uses the goal's distanceGoal
+     *   and the obstacle term the checker's clearance when it provides one.
+     *
+     * Several pairs move every step: by default jointly (one search over all their centres, one certified
+     * check of the joint motion, which covers pair-pair clearance); stepping = prioritised searches the
+     * pairs in order instead. Each search starts from the habitat (by default each robot's step straight
+     * toward its goal).
+     *
+     * When the goal is within one step and the direct motion is valid it is taken (exact solution). A step
+     * with no feasible candidate is a wait (it counts as a step); after max_stalls consecutive waits, after
+     * max_steps steps, or when the termination condition fires (also polled inside the optimiser), the
+     * path to the state closest to the goal is returned as an approximate solution (TIMEOUT if the planner
+     * never got closer than the start).
+     *
+     * All randomness comes from the planner's own generator (seeded by OMPL's global seed), so the same
+     * seed gives the same path.
+     */
+    class StepwisePlanner : public ompl::base::Planner
+    {
+    public:
+        /**
+         * @param si the space information; @param name the planner's name; @param optimizer the per-step
+         *        optimiser.
+         * @throws ompl::Exception if si or optimizer is null.
+         */
+        StepwisePlanner(const ompl::base::SpaceInformationPtr &si, const std::string &name,
+                        StepOptimizerPtr optimizer);
+        ~StepwisePlanner() override;
+
+        using ompl::base::Planner::solve;
+        ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override;
+        void clear() override;
+        void setup() override;
+        /** The path (tag 0, in order, edges between consecutive states) and a sample of the candidates
+         *  evaluated at each step (tag 1, an edge from the state the step started at). */
+        void getPlannerData(ompl::base::PlannerData &data) const override;
+
+        /**
+         * s_max: how far each robot (or, on a generic space, the state) moves in one step, px (state-space
+         * distance on a generic space). @throws ompl::Exception naming step_size and the value unless finite
+         * and > 0.
+         */
+        void setStepSize(double step);
+        /** s_max; default 20 px. */
+        double getStepSize() const { return stepSize_; }
+
+        /** Consecutive waits before giving up. @throws ompl::Exception naming max_stalls unless >= 1. */
+        void setMaxStalls(unsigned int stalls);
+        /** Default 10. */
+        unsigned int getMaxStalls() const { return maxStalls_; }
+
+        /** Steps (moves and waits) before giving up. @throws ompl::Exception naming max_steps unless >= 1. */
+        void setMaxSteps(unsigned int steps);
+        /** Default 1000. */
+        unsigned int getMaxSteps() const { return maxSteps_; }
+
+        /** True (default): project the proposed separation onto the stick tolerance; false: reject it. */
+        void setProjectSeparation(bool project) { projectSeparation_ = project; }
+        bool getProjectSeparation() const { return projectSeparation_; }
+
+        /** True (default): every step moves the fastest robot exactly step_size; false: at most step_size. */
+        void setFullStep(bool full) { fullStep_ = full; }
+        bool getFullStep() const { return fullStep_; }
+
+        /**
+         * The initial habitat of each step's search (Algorithm 2's input C, which the paper leaves open):
+         * "goal" (default): every robot's step straight toward its goal (the greedy move, or the goal itself
+         * when within a step); "current": the current centres (in full_step mode a no-move, infeasible).
+         * @throws ompl::Exception naming habitat and the value for anything else.
+         */
+        void setHabitat(const std::string &habitat);
+        std::string getHabitat() const { return goalHabitat_ ? "goal" : "current"; }
+
+        /**
+         * Several pairs: "joint" (default): one search over all pairs' centres (4 numbers a pair), one certified
+         * check of the joint motion; "prioritised": the pairs search in order, each with its own 4 numbers,
+         * the earlier pairs at their chosen next poses, then the joint motion is checked (twice the
+         * evaluations a step for two pairs). @throws ompl::Exception naming stepping and the value otherwise.
+         */
+        void setStepping(const std::string &stepping);
+        std::string getStepping() const { return prioritised_ ? "prioritised" : "joint"; }
+
+        /** Candidates kept per step for getPlannerData() (0: none); default 8. */
+        void setCandidateSamples(unsigned int samples) { candidateSamples_ = samples; }
+        unsigned int getCandidateSamples() const { return candidateSamples_; }
+
+        /** The fitness weights and thresholds (see StepFitness); the setters forward and validate. */
+        void setGoalWeight(double w) { fitness_.setGoalWeight(w); }
+        double getGoalWeight() const { return fitness_.getGoalWeight(); }
+        void setStickWeight(double w) { fitness_.setStickWeight(w); }
+        double getStickWeight() const { return fitness_.getStickWeight(); }
+        void setObstacleWeight(double w) { fitness_.setObstacleWeight(w); }
+        double getObstacleWeight() const { return fitness_.getObstacleWeight(); }
+        void setClearanceThreshold(double d) { fitness_.setClearanceThreshold(d); }
+        double getClearanceThreshold() const { return fitness_.getClearanceThreshold(); }
+        void setCollisionPenalty(double p) { fitness_.setCollisionPenalty(p); }
+        double getCollisionPenalty() const { return fitness_.getCollisionPenalty(); }
+        const StepFitness &fitness() const { return fitness_; }
+
+        /** The per-step optimiser. */
+        const StepOptimizerPtr &getOptimizer() const { return optimizer_; }
+
+        /** Statistics of the last solve(): steps (moves and waits), fitness evaluations, waits. */
+        unsigned long getStepCount() const { return steps_; }
+        unsigned long getEvaluationCount() const { return evaluations_; }
+        unsigned long getStallCount() const { return stalls_; }
+        /** The smallest distance to the goal reached by the last solve() (goal's distance measure). */
+        double getBestGoalDistance() const { return bestDistance_; }
+
+    protected:
+        /**
+         * Called at the start of every solve(), before the first step: a derived planner passes parameters
+         * that depend on the framework's (e.g. the step size) to its optimiser. Default: nothing.
+         */
+        virtual void configureOptimizer() {}
+
+    private:
+        /** Reads the problem (pair or generic mode, goal state). */
+        bool prepare(const ompl::base::State *start);
+        /** Decodes a decision into `out`; false if the decision is infeasible before any check. */
+        bool decode(const std::vector<double> &x, const ompl::base::State *current, ompl::base::State *out) const;
+        /** The fitness of decision x from `current` (decoded into scratch). */
+        double evaluate(const std::vector<double> &x, const ompl::base::State *current, ompl::base::State *scratch,
+                        bool checkMotion) const;
+        /** Fills the box and initial decision of a step (and which pairs go straight to their goals). */
+        void makeBox(const ompl::base::State *current, StepProblem &problem);
+        /** One prioritised step of all pairs into `next`; false if the joint motion is not valid (a wait). */
+        bool prioritisedStep(const ompl::base::State *current, StepProblem &problem, ompl::base::State *next,
+                             const ompl::base::PlannerTerminationCondition &ptc);
+        /** True if every robot (pair mode) or the state (generic) is within one step of the goal state. */
+        bool goalWithinStep(const ompl::base::State *current) const;
+        void freeMemory();
+
+        StepOptimizerPtr optimizer_;
+        StepFitness fitness_;
+        ompl::RNG rng_;
+        double stepSize_{20.0};
+        unsigned int maxStalls_{10};
+        unsigned int maxSteps_{1000};
+        bool projectSeparation_{true};
+        bool fullStep_{true};
+        bool goalHabitat_{true};
+        unsigned int candidateSamples_{8};
+
+        // Problem reading (set in prepare()).
+        const PairValidityChecker *pairChecker_{nullptr};
+        std::unique_ptr<PairStateView> view_;
+        double length_{0.0};
+        double tolerance_{0.0};
+        ompl::base::State *goalState_{nullptr};
+        PairStateView::Poses goalPoses_{};
+        std::array<bool, PairStateView::kMaxPairs> arrived_{};
+        std::array<bool, PairStateView::kMaxPairs> fixed_{};
+        PairStateView::Poses fixedPoses_{};
+        bool prioritised_{false};
+        unsigned int dimension_{0};
+        bool clearanceAvailable_{false};
+        std::vector<double> currentReals_;
+        double currentGoalDistance_{0.0};
+        bool nearGoal_{false};
+        mutable std::vector<double> scratchReals_;
+
+        // The path and the sampled candidates (owned).
+        std::vector<ompl::base::State *> path_;
+        std::vector<std::pair<std::size_t, ompl::base::State *>> candidates_;
+        bool exact_{false};
+
+        std::atomic<unsigned long> steps_{0};
+        std::atomic<unsigned long> evaluations_{0};
+        std::atomic<unsigned long> stalls_{0};
+        std::atomic<double> bestDistance_{0.0};
+    };
+
+    using StepwisePlannerPtr = std::shared_ptr<StepwisePlanner>;
+}  // namespace twinmcs

@@ -1,0 +1,635 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include <twinmcs/planners/StepwisePlanner.h>
+#include <twinmcs/state_spaces/MultiPairStateSpace.h>
+#include <twinmcs/state_spaces/StickPairStateSpace.h>
+#include <twinmcs/validity/PairValidityChecker.h>
+
+#include <ompl/base/PlannerData.h>
+#include <ompl/base/goals/GoalSampleableRegion.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/util/Exception.h>
+
+#include <boost/math/constants/constants.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace twinmcs
+{
+    namespace
+    {
+        // The shorter signed arc from a to b, rad in (-pi, pi].
+        double arc(double a, double b)
+        {
+            constexpr double kPi = boost::math::constants::pi<double>();
+            constexpr double kTwoPi = 2.0 * kPi;
+            double d = std::fmod(b - a, kTwoPi);
+            if (d > kPi)
+                d -= kTwoPi;
+            else if (d <= -kPi)
+                d += kTwoPi;
+            return d;
+        }
+
+        Vec2 axisOf(double heading)
+        {
+            return {std::cos(heading), std::sin(heading)};
+        }
+
+        // Robot j's displacement from the pair's rotation and separation change alone (robot i's is minus it).
+        Vec2 rigidPart(const PairPose &from, double heading, double separation)
+        {
+            return 0.5 * separation * axisOf(heading) - 0.5 * from.separation * from.axis();
+        }
+    }  // namespace
+
+    StepwisePlanner::StepwisePlanner(const ompl::base::SpaceInformationPtr &si, const std::string &name,
+                                     StepOptimizerPtr optimizer)
+      : ompl::base::Planner(si, name), optimizer_(std::move(optimizer))
+    {
+        if (!si)
+            throw ompl::Exception(name, "needs space information, got null");
+        if (!optimizer_)
+            throw ompl::Exception(name, "needs a per-step optimiser, got null");
+        specs_.approximateSolutions = true;
+        specs_.optimizingPaths = false;
+        specs_.directed = true;
+        specs_.multithreaded = false;
+        specs_.canReportIntermediateSolutions = false;
+
+        declareParam<double>("step_size", this, &StepwisePlanner::setStepSize, &StepwisePlanner::getStepSize,
+                             "0.1:0.1:1000.");
+        declareParam<unsigned int>("max_stalls", this, &StepwisePlanner::setMaxStalls, &StepwisePlanner::getMaxStalls,
+                                   "1:1:1000");
+        declareParam<unsigned int>("max_steps", this, &StepwisePlanner::setMaxSteps, &StepwisePlanner::getMaxSteps,
+                                   "1:1:100000");
+        declareParam<bool>("project_separation", this, &StepwisePlanner::setProjectSeparation,
+                           &StepwisePlanner::getProjectSeparation, "0,1");
+        declareParam<bool>("full_step", this, &StepwisePlanner::setFullStep, &StepwisePlanner::getFullStep, "0,1");
+        declareParam<std::string>("stepping", this, &StepwisePlanner::setStepping, &StepwisePlanner::getStepping,
+                                  "joint,prioritised");
+        declareParam<std::string>("habitat", this, &StepwisePlanner::setHabitat, &StepwisePlanner::getHabitat,
+                                  "goal,current");
+        declareParam<unsigned int>("candidate_samples", this, &StepwisePlanner::setCandidateSamples,
+                                   &StepwisePlanner::getCandidateSamples, "0:1:1000");
+        declareParam<double>("goal_weight", this, &StepwisePlanner::setGoalWeight, &StepwisePlanner::getGoalWeight,
+                             "0.:0.1:10.");
+        declareParam<double>("stick_weight", this, &StepwisePlanner::setStickWeight, &StepwisePlanner::getStickWeight,
+                             "0.:0.1:10.");
+        declareParam<double>("obstacle_weight", this, &StepwisePlanner::setObstacleWeight,
+                             &StepwisePlanner::getObstacleWeight, "0.:0.1:10.");
+        declareParam<double>("clearance_threshold", this, &StepwisePlanner::setClearanceThreshold,
+                             &StepwisePlanner::getClearanceThreshold, "0.1:0.1:100.");
+        declareParam<double>("collision_penalty", this, &StepwisePlanner::setCollisionPenalty,
+                             &StepwisePlanner::getCollisionPenalty, "1.:1.:1e9");
+
+        addPlannerProgressProperty("steps INTEGER", [this] { return std::to_string(steps_.load()); });
+        addPlannerProgressProperty("fitness evaluations INTEGER",
+                                   [this] { return std::to_string(evaluations_.load()); });
+        addPlannerProgressProperty("stalls INTEGER", [this] { return std::to_string(stalls_.load()); });
+        addPlannerProgressProperty("best distance to goal REAL",
+                                   [this] { return std::to_string(bestDistance_.load()); });
+    }
+
+    StepwisePlanner::~StepwisePlanner()
+    {
+        freeMemory();
+    }
+
+    void StepwisePlanner::setStepSize(double step)
+    {
+        if (!std::isfinite(step) || step <= 0.0)
+            throw ompl::Exception(getName(), "step_size must be finite and > 0, got " + std::to_string(step));
+        stepSize_ = step;
+    }
+
+    void StepwisePlanner::setMaxStalls(unsigned int stalls)
+    {
+        if (stalls < 1)
+            throw ompl::Exception(getName(), "max_stalls must be >= 1, got " + std::to_string(stalls));
+        maxStalls_ = stalls;
+    }
+
+    void StepwisePlanner::setMaxSteps(unsigned int steps)
+    {
+        if (steps < 1)
+            throw ompl::Exception(getName(), "max_steps must be >= 1, got " + std::to_string(steps));
+        maxSteps_ = steps;
+    }
+
+    void StepwisePlanner::setHabitat(const std::string &habitat)
+    {
+        if (habitat != "goal" && habitat != "current")
+            throw ompl::Exception(getName(), "habitat must be goal or current, got '" + habitat + "'");
+        goalHabitat_ = habitat == "goal";
+    }
+
+    void StepwisePlanner::setStepping(const std::string &stepping)
+    {
+        if (stepping != "joint" && stepping != "prioritised")
+            throw ompl::Exception(getName(), "stepping must be joint or prioritised, got '" + stepping + "'");
+        prioritised_ = stepping == "prioritised";
+    }
+
+    void StepwisePlanner::setup()
+    {
+        ompl::base::Planner::setup();
+    }
+
+    void StepwisePlanner::freeMemory()
+    {
+        for (ompl::base::State *s : path_)
+            si_->freeState(s);
+        path_.clear();
+        for (auto &c : candidates_)
+            si_->freeState(c.second);
+        candidates_.clear();
+        if (goalState_ != nullptr)
+            si_->freeState(goalState_);
+        goalState_ = nullptr;
+    }
+
+    void StepwisePlanner::clear()
+    {
+        ompl::base::Planner::clear();
+        freeMemory();
+        exact_ = false;
+        steps_ = 0;
+        evaluations_ = 0;
+        stalls_ = 0;
+        bestDistance_ = 0.0;
+    }
+
+    bool StepwisePlanner::prepare(const ompl::base::State *start)
+    {
+        pairChecker_ = nullptr;
+        view_.reset();
+        const ompl::base::StateSpacePtr &space = si_->getStateSpace();
+        const auto *checker = dynamic_cast<const PairValidityChecker *>(si_->getStateValidityChecker().get());
+        const bool pairSpace = dynamic_cast<const StickPairStateSpace *>(space.get()) != nullptr ||
+                               dynamic_cast<const MultiPairStateSpace *>(space.get()) != nullptr;
+        if (goalState_ != nullptr)
+        {
+            si_->freeState(goalState_);
+            goalState_ = nullptr;
+        }
+        // A goal state to go straight to, if the goal can give one.
+        if (auto *sampleable = dynamic_cast<ompl::base::GoalSampleableRegion *>(pdef_->getGoal().get());
+            sampleable != nullptr && sampleable->canSample())
+        {
+            goalState_ = si_->allocState();
+            sampleable->sampleGoal(goalState_);
+            si_->enforceBounds(goalState_);
+        }
+        if (pairSpace && checker != nullptr && goalState_ != nullptr)
+        {
+            pairChecker_ = checker;
+            view_ = std::make_unique<PairStateView>(space);
+            if (const auto *one = dynamic_cast<const StickPairStateSpace *>(space.get()))
+            {
+                length_ = one->length();
+                tolerance_ = one->tolerance();
+            }
+            else
+            {
+                const auto *many = static_cast<const MultiPairStateSpace *>(space.get());
+                length_ = many->pairSpace(0)->length();
+                tolerance_ = many->pairSpace(0)->tolerance();
+            }
+            view_->read(goalState_, goalPoses_);
+            dimension_ = static_cast<unsigned int>(4 * view_->pairCount());
+        }
+        else
+        {
+            space->copyToReals(currentReals_, start);
+            dimension_ = static_cast<unsigned int>(currentReals_.size());
+            clearanceAvailable_ = si_->getStateValidityChecker()->getSpecs().clearanceComputationType !=
+                                  ompl::base::StateValidityCheckerSpecs::NONE;
+        }
+        return dimension_ > 0;
+    }
+
+    void StepwisePlanner::makeBox(const ompl::base::State *current, StepProblem &problem)
+    {
+        problem.lower.resize(dimension_);
+        problem.upper.resize(dimension_);
+        problem.initial.resize(dimension_);
+        const double s = stepSize_;
+        if (view_)
+        {
+            PairStateView::Poses poses;
+            view_->read(current, poses);
+            for (std::size_t k = 0; k < view_->pairCount(); ++k)
+            {
+                const Vec2 c[2] = {poses[k].robotI(), poses[k].robotJ()};
+                const Vec2 g[2] = {goalPoses_[k].robotI(), goalPoses_[k].robotJ()};
+                arrived_[k] = (c[0] - g[0]).norm() <= s && (c[1] - g[1]).norm() <= s;
+                fixed_[k] = arrived_[k];
+                fixedPoses_[k] = goalPoses_[k];
+                for (std::size_t r = 0; r < 2; ++r)
+                {
+                    // The habitat: the robot's step straight toward its goal (or its current centre).
+                    const Vec2 toGoal = g[r] - c[r];
+                    const double len = toGoal.norm();
+                    const Vec2 habitat = !goalHabitat_ ? c[r] : len <= s ? g[r] : Vec2(c[r] + (s / len) * toGoal);
+                    for (std::size_t a = 0; a < 2; ++a)
+                    {
+                        const std::size_t v = 4 * k + 2 * r + a;
+                        // A pair within one step of its goal goes straight to it: its box is the goal.
+                        problem.lower[v] = arrived_[k] ? g[r][a] : c[r][a] - s;
+                        problem.upper[v] = arrived_[k] ? g[r][a] : c[r][a] + s;
+                        problem.initial[v] = arrived_[k] ? g[r][a] : habitat[a];
+                    }
+                }
+            }
+            return;
+        }
+        si_->getStateSpace()->copyToReals(currentReals_, current);
+        if (goalHabitat_ && goalState_ != nullptr)
+            si_->getStateSpace()->copyToReals(scratchReals_, goalState_);
+        for (unsigned int v = 0; v < dimension_; ++v)
+        {
+            problem.lower[v] = currentReals_[v] - s;
+            problem.upper[v] = currentReals_[v] + s;
+            problem.initial[v] = goalHabitat_ && goalState_ != nullptr
+                                     ? std::clamp(scratchReals_[v], problem.lower[v], problem.upper[v])
+                                     : currentReals_[v];
+        }
+        pdef_->getGoal()->isSatisfied(current, &currentGoalDistance_);
+        nearGoal_ = currentGoalDistance_ <= s;
+    }
+
+    bool StepwisePlanner::decode(const std::vector<double> &x, const ompl::base::State *current,
+                                 ompl::base::State *out) const
+    {
+        const double s = stepSize_;
+        if (!view_)
+        {
+            // Generic: the coordinates, scaled so that the state-space distance moved is s (at most s).
+            const ompl::base::StateSpacePtr &space = si_->getStateSpace();
+            space->copyFromReals(out, x);
+            si_->enforceBounds(out);
+            const double moved = si_->distance(current, out);
+            // Full steps, unless the goal is nearer than one: then any step up to s may end in it.
+            const bool full = fullStep_ && !nearGoal_;
+            if (!(moved > 1e-12 * s))
+            {
+                if (full)
+                    return false;
+                si_->copyState(out, current);
+                return true;
+            }
+            if (!full && moved <= s)
+                return true;
+            // Scale the coordinate offsets until the distance moved is s: a few fixed-point iterations, as the
+            // distance need not be linear in them (angles wrap, bounds clip).
+            double k = s / moved;
+            scratchReals_.resize(dimension_);
+            for (int it = 0; it < 4; ++it)
+            {
+                for (unsigned int v = 0; v < dimension_; ++v)
+                    scratchReals_[v] = currentReals_[v] + k * (x[v] - currentReals_[v]);
+                space->copyFromReals(out, scratchReals_);
+                si_->enforceBounds(out);
+                const double d = si_->distance(current, out);
+                if (!(d > 0.0) || std::abs(d - s) <= 1e-6 * s)
+                    break;
+                k *= s / d;
+            }
+            return true;
+        }
+        PairStateView::Poses from, to;
+        view_->read(current, from);
+        for (std::size_t k = 0; k < view_->pairCount(); ++k)
+        {
+            if (fixed_[k])
+            {
+                to[k] = fixedPoses_[k];
+                continue;
+            }
+            const PairPose &p = from[k];
+            const Vec2 ci(x[4 * k], x[4 * k + 1]);
+            const Vec2 cj(x[4 * k + 2], x[4 * k + 3]);
+            const Vec2 d = cj - ci;
+            const double len = d.norm();
+            if (!projectSeparation_ && std::abs(len - length_) > tolerance_)
+                return false;
+            double heading = len > 1e-9 ? std::atan2(d.y(), d.x()) : p.heading;
+            double separation = std::clamp(len, length_ - tolerance_, length_ + tolerance_);
+            const Vec2 dc = 0.5 * (ci + cj) - p.center;
+            Vec2 r = rigidPart(p, heading, separation);
+            if (r.norm() > s)
+            {
+                // The turn alone moves a robot more than s: shorten it (bisection on its fraction).
+                const double turn = arc(p.heading, heading);
+                const double grow = separation - p.separation;
+                double lo = 0.0, hi = 1.0;
+                for (int it = 0; it < 40; ++it)
+                {
+                    const double mid = 0.5 * (lo + hi);
+                    if (rigidPart(p, p.heading + mid * turn, p.separation + mid * grow).norm() <= s)
+                        lo = mid;
+                    else
+                        hi = mid;
+                }
+                heading = p.heading + lo * turn;
+                separation = p.separation + lo * grow;
+                r = rigidPart(p, heading, separation);
+            }
+            // Scale the centre's displacement so that the robot that moves most moves exactly s:
+            // max over signs |k dc +- r| = s.
+            const double a = dc.squaredNorm();
+            double scale = 0.0;
+            if (a > 1e-18)
+            {
+                const double b = std::abs(dc.dot(r));
+                scale = (-b + std::sqrt(std::max(0.0, b * b + a * (s * s - r.squaredNorm())))) / a;
+            }
+            if (!fullStep_)
+                scale = std::min(scale, 1.0);
+            if (fullStep_ && std::sqrt(a) * scale + r.norm() <= 1e-9 * s)
+                return false;
+            to[k].center = p.center + scale * dc;
+            to[k].heading = heading;
+            to[k].separation = separation;
+        }
+        view_->write(to, out);
+        return true;
+    }
+
+    double StepwisePlanner::evaluate(const std::vector<double> &x, const ompl::base::State *current,
+                                     ompl::base::State *scratch, bool checkMotion) const
+    {
+        const double infeasible = fitness_.getCollisionPenalty() + 1.0;
+        if (!decode(x, current, scratch))
+            return infeasible;
+        const double s = stepSize_;
+        bool valid = si_->isValid(scratch);
+        if (valid && checkMotion)
+            valid = si_->checkMotion(current, scratch);
+        if (!view_)
+        {
+            double goalDistance = 0.0;
+            pdef_->getGoal()->isSatisfied(scratch, &goalDistance);
+            // Near the goal the moved distance would tie every point on the way to it: the goal distance alone.
+            const double moved = nearGoal_ ? 0.0 : si_->distance(current, scratch);
+            const double goalTerm = (moved + goalDistance) / (currentGoalDistance_ + 2.0 * s);
+            const double obstacleTerm =
+                clearanceAvailable_ && valid ? fitness_.clearanceTerm(si_->getStateValidityChecker()->clearance(scratch))
+                                             : 0.0;
+            return fitness_.combine(goalTerm, 0.0, obstacleTerm, valid);
+        }
+        PairStateView::Poses from, to;
+        view_->read(current, from);
+        view_->read(scratch, to);
+        const std::size_t n = view_->pairCount();
+        double numerator = 0.0, denominator = 0.0, stick = 0.0;
+        for (std::size_t k = 0; k < n; ++k)
+        {
+            const Vec2 gi = goalPoses_[k].robotI(), gj = goalPoses_[k].robotJ();
+            numerator += StepFitness::goalPart(from[k].robotI(), to[k].robotI(), gi) +
+                         StepFitness::goalPart(from[k].robotJ(), to[k].robotJ(), gj);
+            denominator += (gi - from[k].robotI()).norm() + (gj - from[k].robotJ()).norm() + 2.0 * s;
+            if (!fixed_[k])
+            {
+                const Vec2 d(x[4 * k + 2] - x[4 * k], x[4 * k + 3] - x[4 * k + 1]);
+                stick += StepFitness::stickTerm(d.norm(), length_);
+            }
+        }
+        const double obstacleTerm = fitness_.obstacleTerm(pairChecker_->world(), to.data(), n);
+        return fitness_.combine(numerator / denominator, stick, obstacleTerm, valid);
+    }
+
+    bool StepwisePlanner::goalWithinStep(const ompl::base::State *current) const
+    {
+        if (goalState_ == nullptr)
+            return false;
+        if (!view_)
+            return si_->distance(current, goalState_) <= stepSize_;
+        PairStateView::Poses poses;
+        view_->read(current, poses);
+        for (std::size_t k = 0; k < view_->pairCount(); ++k)
+            if ((poses[k].robotI() - goalPoses_[k].robotI()).norm() > stepSize_ ||
+                (poses[k].robotJ() - goalPoses_[k].robotJ()).norm() > stepSize_)
+                return false;
+        return true;
+    }
+
+    ompl::base::PlannerStatus StepwisePlanner::solve(const ompl::base::PlannerTerminationCondition &ptc)
+    {
+        checkValidity();
+        configureOptimizer();
+        freeMemory();
+        exact_ = false;
+        steps_ = 0;
+        evaluations_ = 0;
+        stalls_ = 0;
+        // Every solve() starts again from the first valid start state.
+        pis_.restart();
+        const ompl::base::State *start = pis_.nextStart();
+        if (start == nullptr)
+        {
+            OMPL_ERROR("%s: there is no valid start state", getName().c_str());
+            return ompl::base::PlannerStatus::INVALID_START;
+        }
+        path_.push_back(si_->cloneState(start));
+        if (!prepare(start))
+        {
+            OMPL_ERROR("%s: the state space has no real coordinates to optimise", getName().c_str());
+            return ompl::base::PlannerStatus::ABORT;
+        }
+        if (goalState_ != nullptr && !si_->isValid(goalState_))
+        {
+            OMPL_ERROR("%s: the goal state is invalid", getName().c_str());
+            return ompl::base::PlannerStatus::INVALID_GOAL;
+        }
+        OMPL_INFORM("%s: planning with %s, %s, %u decision variables, step %g", getName().c_str(), optimizer_->name(),
+                    view_ ? "robot pairs" : "generic real coordinates", dimension_, stepSize_);
+
+        const ompl::base::Goal &goal = *pdef_->getGoal();
+        double bestDistance = std::numeric_limits<double>::infinity();
+        exact_ = goal.isSatisfied(start, &bestDistance);
+        bestDistance_ = bestDistance;
+        std::size_t bestIndex = 0;
+        ompl::base::State *scratch = si_->allocState();
+        ompl::base::State *next = si_->allocState();
+        StepProblem problem;
+        bool strict = false;
+        std::size_t stepEvaluations = 0;
+        unsigned int recorded = 0;
+        const ompl::base::State *current = nullptr;
+        // Candidates are kept every kRecordStride evaluations, up to candidate_samples a step.
+        constexpr std::size_t kRecordStride = 64;
+        problem.fitness = [&](const std::vector<double> &x) {
+            const double f = evaluate(x, current, scratch, strict);
+            if (recorded < candidateSamples_ && stepEvaluations % kRecordStride == 0)
+            {
+                candidates_.emplace_back(path_.size() - 1, si_->cloneState(scratch));
+                ++recorded;
+            }
+            ++stepEvaluations;
+            return f;
+        };
+        unsigned int stallsInRow = 0;
+        while (!exact_ && !ptc && steps_ < maxSteps_)
+        {
+            current = path_.back();
+            if (goalState_ != nullptr && goalWithinStep(current) && si_->checkMotion(current, goalState_))
+            {
+                path_.push_back(si_->cloneState(goalState_));
+                ++steps_;
+                exact_ = true;
+                bestIndex = path_.size() - 1;
+                goal.isSatisfied(goalState_, &bestDistance);
+                break;
+            }
+            makeBox(current, problem);
+            stepEvaluations = 0;
+            recorded = 0;
+            strict = false;
+            bool moved = false;
+            if (view_ && prioritised_ && view_->pairCount() > 1)
+            {
+                moved = prioritisedStep(current, problem, next, ptc);
+                ++steps_;
+                if (moved)
+                {
+                    stallsInRow = 0;
+                    path_.push_back(si_->cloneState(next));
+                    double distance = std::numeric_limits<double>::infinity();
+                    exact_ = goal.isSatisfied(next, &distance);
+                    if (exact_ || distance < bestDistance)
+                    {
+                        bestDistance = distance;
+                        bestIndex = path_.size() - 1;
+                    }
+                    bestDistance_ = bestDistance;
+                }
+                else
+                {
+                    ++stalls_;
+                    if (++stallsInRow >= maxStalls_)
+                        break;
+                }
+                continue;
+            }
+            StepResult result = optimizer_->minimize(problem, rng_, ptc);
+            evaluations_ += result.evaluations;
+            moved = !fitness_.isPenalized(result.fitness) && decode(result.best, current, next);
+            if (moved && !si_->checkMotion(current, next))
+            {
+                // The chosen state is valid but the motion to it is not: search again with the motion
+                // checked for every candidate.
+                moved = false;
+                if (!ptc)
+                {
+                    strict = true;
+                    result = optimizer_->minimize(problem, rng_, ptc);
+                    evaluations_ += result.evaluations;
+                    moved = !fitness_.isPenalized(result.fitness) && decode(result.best, current, next) &&
+                            si_->checkMotion(current, next);
+                }
+            }
+            ++steps_;
+            if (!moved)
+            {
+                ++stalls_;
+                if (++stallsInRow >= maxStalls_)
+                    break;
+                continue;
+            }
+            stallsInRow = 0;
+            path_.push_back(si_->cloneState(next));
+            double distance = std::numeric_limits<double>::infinity();
+            exact_ = goal.isSatisfied(next, &distance);
+            if (exact_ || distance < bestDistance)
+            {
+                bestDistance = distance;
+                bestIndex = path_.size() - 1;
+            }
+            bestDistance_ = bestDistance;
+        }
+        si_->freeState(scratch);
+        si_->freeState(next);
+        bestDistance_ = bestDistance;
+
+        if (!exact_ && bestIndex == 0)
+        {
+            OMPL_INFORM("%s: no progress after %lu steps (%lu waits, %lu fitness evaluations)", getName().c_str(),
+                        steps_.load(), stalls_.load(), evaluations_.load());
+            return ompl::base::PlannerStatus::TIMEOUT;
+        }
+        auto path = std::make_shared<ompl::geometric::PathGeometric>(si_);
+        const std::size_t last = exact_ ? path_.size() - 1 : bestIndex;
+        for (std::size_t i = 0; i <= last; ++i)
+            path->append(path_[i]);
+        pdef_->addSolutionPath(path, !exact_, exact_ ? 0.0 : bestDistance, getName());
+        OMPL_INFORM("%s: %s after %lu steps (%lu waits, %lu fitness evaluations), distance to goal %g",
+                    getName().c_str(), exact_ ? "reached the goal" : "stopped short of the goal", steps_.load(),
+                    stalls_.load(), evaluations_.load(), bestDistance);
+        return exact_ ? ompl::base::PlannerStatus::EXACT_SOLUTION : ompl::base::PlannerStatus::APPROXIMATE_SOLUTION;
+    }
+
+    bool StepwisePlanner::prioritisedStep(const ompl::base::State *current, StepProblem &problem,
+                                          ompl::base::State *next, const ompl::base::PlannerTerminationCondition &ptc)
+    {
+        // Pairs in order: pair k searches its own 4 numbers with the pairs before it at their chosen next
+        // poses and the pairs after it where they are; a pair with no feasible candidate stays.
+        const std::size_t n = view_->pairCount();
+        PairStateView::Poses from, chosen;
+        view_->read(current, from);
+        const std::array<bool, PairStateView::kMaxPairs> arrived = arrived_;
+        const StepProblem joint = problem;
+        for (std::size_t k = 0; k < n; ++k)
+            chosen[k] = arrived[k] ? goalPoses_[k] : from[k];
+        for (std::size_t k = 0; k < n && !ptc; ++k)
+        {
+            if (arrived[k])
+                continue;
+            for (std::size_t m = 0; m < n; ++m)
+            {
+                fixed_[m] = m != k;
+                fixedPoses_[m] = chosen[m];
+                const Vec2 c[2] = {chosen[m].robotI(), chosen[m].robotJ()};
+                for (std::size_t v = 0; v < 4; ++v)
+                {
+                    const std::size_t i = 4 * m + v;
+                    const double fixedValue = c[v / 2][v % 2];
+                    problem.lower[i] = m == k ? joint.lower[i] : fixedValue;
+                    problem.upper[i] = m == k ? joint.upper[i] : fixedValue;
+                    problem.initial[i] = m == k ? joint.initial[i] : fixedValue;
+                }
+            }
+            const StepResult result = optimizer_->minimize(problem, rng_, ptc);
+            evaluations_ += result.evaluations;
+            if (!fitness_.isPenalized(result.fitness) && decode(result.best, current, next))
+            {
+                PairStateView::Poses decoded;
+                view_->read(next, decoded);
+                chosen[k] = decoded[k];
+            }
+        }
+        view_->write(chosen, next);
+        return si_->distance(current, next) > 0.0 && si_->isValid(next) && si_->checkMotion(current, next);
+    }
+
+    void StepwisePlanner::getPlannerData(ompl::base::PlannerData &data) const
+    {
+        ompl::base::Planner::getPlannerData(data);
+        for (std::size_t i = 0; i < path_.size(); ++i)
+        {
+            const ompl::base::PlannerDataVertex vertex(path_[i], 0);
+            if (i == 0)
+                data.addStartVertex(vertex);
+            else if (exact_ && i + 1 == path_.size())
+                data.addGoalVertex(vertex);
+            else
+                data.addVertex(vertex);
+            if (i > 0)
+                data.addEdge(ompl::base::PlannerDataVertex(path_[i - 1], 0), vertex);
+        }
+        for (const auto &[from, state] : candidates_)
+            data.addEdge(ompl::base::PlannerDataVertex(path_[from], 0), ompl::base::PlannerDataVertex(state, 1));
+    }
+}  // namespace twinmcs

@@ -1,0 +1,266 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// TwinMCS and CuckooSearchPlanner: straight arrival in an open world, validated plans on the paper scenarios
+// (through the CLI and the independent validator), determinism across processes, bounded effort in a trap,
+// parameters, planner data, and generic OMPL spaces.
+#define BOOST_TEST_MODULE twin_mcs
+#include <boost/test/unit_test.hpp>
+
+#include "../cli/CliRunner.h"
+
+#include <twinmcs/io/PlanJson.h>
+#include <twinmcs/io/ScenarioLoader.h>
+#include <twinmcs/planners/CuckooSearchPlanner.h>
+#include <twinmcs/planners/PlannerRegistry.h>
+#include <twinmcs/planners/ScenarioSetup.h>
+#include <twinmcs/planners/TwinMCS.h>
+
+#include <ompl/base/PlannerData.h>
+#include <ompl/base/goals/GoalRegion.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/Exception.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <boost/filesystem.hpp>
+
+#include <cmath>
+#include <memory>
+#include <string>
+
+using namespace twinmcs;
+namespace ob = ompl::base;
+
+namespace
+{
+    struct Seeded
+    {
+        Seeded()
+        {
+            ompl::RNG::setSeed(17);
+            ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+        }
+    };
+    const Seeded seeded;
+
+    bool mentions(const ompl::Exception &e, const std::string &a, const std::string &b)
+    {
+        const std::string what = e.what();
+        return what.find(a) != std::string::npos && what.find(b) != std::string::npos;
+    }
+
+    std::string tempPath(const std::string &name)
+    {
+        const auto dir = boost::filesystem::temp_directory_path() / "twinmcs-twin-mcs-tests";
+        boost::filesystem::create_directories(dir);
+        return (dir / name).string();
+    }
+
+    // A disc-shaped goal region of a 2-D real vector space that cannot be sampled.
+    class DiscGoal : public ob::GoalRegion
+    {
+    public:
+        DiscGoal(const ob::SpaceInformationPtr &si, double x, double y) : ob::GoalRegion(si), x_(x), y_(y)
+        {
+            setThreshold(1.0);
+        }
+        double distanceGoal(const ob::State *state) const override
+        {
+            const auto *s = state->as<ob::RealVectorStateSpace::StateType>();
+            return std::hypot(s->values[0] - x_, s->values[1] - y_);
+        }
+
+    private:
+        double x_, y_;
+    };
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(open_world_arrives_straight_in_the_fewest_steps)
+{
+    const ScenarioSetup setup(loadScenario("scenarios/open.yaml"));
+    auto planner = std::make_shared<TwinMCS>(setup.spaceInformation());
+    auto pdef = setup.makeProblemDefinition();
+    planner->setProblemDefinition(pdef);
+    BOOST_TEST(planner->solve(30.0) == ob::PlannerStatus::EXACT_SOLUTION);
+    Plan plan;
+    plan.pairs = setup.toPlanPairs(*pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>());
+    setup.addMetrics(plan);
+    const double expected = std::ceil(std::hypot(490.0 - 50.0, 330.0 - 60.0) / planner->getStepSize());
+    const double steps = plan.metrics.at("pair1").at("steps");
+    BOOST_TEST(steps >= expected);
+    BOOST_TEST(steps <= expected + 1.0);
+    BOOST_TEST(plan.metrics.at("pair1").at("turns") == 0.0);
+
+    ob::PlannerData data(setup.spaceInformation());
+    planner->getPlannerData(data);
+    BOOST_TEST(data.numVertices() > static_cast<unsigned int>(steps));
+    BOOST_TEST(data.numGoalVertices() == 1u);
+    BOOST_TEST(planner->getPlannerProgressProperties().size() == 4u);
+}
+
+BOOST_AUTO_TEST_CASE(both_planners_are_registered_without_simplification)
+{
+    for (const std::string name : {"twin-mcs", "cs"})
+    {
+        const PlannerInfo &info = PlannerRegistry::builtIn().find(name);
+        BOOST_TEST(!info.optimizing);
+        BOOST_TEST(!info.simplify);
+    }
+    const ScenarioSetup setup(loadScenario("scenarios/open.yaml"));
+    BOOST_TEST(PlannerRegistry::builtIn().find("twin-mcs").make(setup.spaceInformation())->getName() == "TwinMCS");
+    BOOST_TEST(PlannerRegistry::builtIn().find("cs").make(setup.spaceInformation())->getName() == "CuckooSearch");
+}
+
+BOOST_AUTO_TEST_CASE(paper_scenarios_give_validated_exact_plans)
+{
+    const CliRunner cli;
+    for (const std::string planner : {"twin-mcs", "cs"})
+        for (const std::string count : {"8", "10", "12", "15"})
+        {
+            const std::string scenario = "scenarios/paper-static-" + count + ".yaml";
+            const std::string name = planner + "-" + count;
+            const std::string out = tempPath(name + ".json"), log = tempPath(name + ".log");
+            const int code = cli.run("plan " + scenario + " --planner " + planner + " --seed 7 --time-limit 30 --out " +
+                                         out,
+                                     log);
+            BOOST_TEST(code == 0, name << " exit " << code << ": " << CliRunner::slurp(log));
+            if (code != 0)
+                continue;
+            const Plan plan = readPlanFile(out);
+            BOOST_TEST((plan.status == PlanStatus::Exact), name);
+            BOOST_TEST(plan.pairs.size() == 2u, name);
+            BOOST_TEST(cli.run("validate " + scenario + " " + out, log) == 0, name << ": " << CliRunner::slurp(log));
+        }
+}
+
+BOOST_AUTO_TEST_CASE(prioritised_stepping_gives_validated_plans)
+{
+    const CliRunner cli;
+    for (const std::string planner : {"twin-mcs", "cs"})
+    {
+        const std::string scenario = "scenarios/paper-static-10.yaml";
+        const std::string out = tempPath(planner + "-prioritised.json"), log = tempPath(planner + "-prioritised.log");
+        const int code = cli.run("plan " + scenario + " --planner " + planner +
+                                     " --param stepping=prioritised --seed 7 --time-limit 30 --out " + out,
+                                 log);
+        BOOST_TEST(code == 0, planner << " exit " << code << ": " << CliRunner::slurp(log));
+        if (code == 0)
+            BOOST_TEST(cli.run("validate " + scenario + " " + out, log) == 0, planner << ": " << CliRunner::slurp(log));
+    }
+}
+
+BOOST_AUTO_TEST_CASE(same_seed_same_path_in_separate_processes)
+{
+    const CliRunner cli;
+    for (const std::string planner : {"twin-mcs", "cs"})
+    {
+        Plan plans[2];
+        for (int run = 0; run < 2; ++run)
+        {
+            const std::string out = tempPath(planner + "-determinism-" + std::to_string(run) + ".json");
+            BOOST_TEST_REQUIRE(cli.run("plan scenarios/paper-static-10.yaml --planner " + planner +
+                                       " --seed 3 --out " + out) == 0);
+            plans[run] = readPlanFile(out);
+        }
+        BOOST_TEST_REQUIRE(plans[0].pairs.size() == plans[1].pairs.size());
+        for (std::size_t k = 0; k < plans[0].pairs.size(); ++k)
+        {
+            const auto &a = plans[0].pairs[k].waypoints, &b = plans[1].pairs[k].waypoints;
+            BOOST_TEST_REQUIRE(a.size() == b.size());
+            for (std::size_t w = 0; w < a.size(); ++w)
+                BOOST_TEST((a[w][1] == b[w][1] && a[w][2] == b[w][2] && a[w][3] == b[w][3] && a[w][4] == b[w][4]),
+                           planner << " waypoint " << w);
+        }
+    }
+}
+
+BOOST_AUTO_TEST_CASE(concave_trap_with_a_small_time_limit_stops_short)
+{
+    const ScenarioSetup setup(loadScenario("scenarios/concave-trap.yaml"));
+    for (int which = 0; which < 2; ++which)
+    {
+        ob::PlannerPtr planner = which == 0 ? ob::PlannerPtr(std::make_shared<TwinMCS>(setup.spaceInformation()))
+                                            : ob::PlannerPtr(std::make_shared<CuckooSearchPlanner>(setup.spaceInformation()));
+        planner->setProblemDefinition(setup.makeProblemDefinition());
+        const ob::PlannerStatus status = planner->solve(0.3);
+        BOOST_TEST((status == ob::PlannerStatus::TIMEOUT || status == ob::PlannerStatus::APPROXIMATE_SOLUTION),
+                   planner->getName() << ": " << status.asString());
+    }
+}
+
+BOOST_AUTO_TEST_CASE(out_of_range_parameters_throw_naming_parameter_and_value)
+{
+    const ScenarioSetup setup(loadScenario("scenarios/open.yaml"));
+    TwinMCS twin(setup.spaceInformation());
+    BOOST_CHECK_EXCEPTION(twin.setNestCount(2), ompl::Exception,
+                          [](const ompl::Exception &e) { return mentions(e, "nests", "2"); });
+    BOOST_CHECK_EXCEPTION(twin.setMaxIterations(0), ompl::Exception,
+                          [](const ompl::Exception &e) { return mentions(e, "max_iterations", "0"); });
+    BOOST_CHECK_EXCEPTION(twin.setSwitchingProbability(1.5), ompl::Exception,
+                          [](const ompl::Exception &e) { return mentions(e, "switching_probability", "1.5"); });
+    BOOST_CHECK_EXCEPTION(twin.setAlpha(0.0), ompl::Exception,
+                          [](const ompl::Exception &e) { return mentions(e, "alpha", "0"); });
+    BOOST_CHECK_EXCEPTION(twin.setBeta(2.5), ompl::Exception,
+                          [](const ompl::Exception &e) { return mentions(e, "beta", "2.5"); });
+    BOOST_CHECK_EXCEPTION(twin.setElrCoefficient(-1.0), ompl::Exception,
+                          [](const ompl::Exception &e) { return mentions(e, "elr_coefficient", "-1"); });
+    BOOST_CHECK_EXCEPTION(twin.setMinEggs(9), ompl::Exception,
+                          [](const ompl::Exception &e) { return mentions(e, "min_eggs", "9"); });
+    BOOST_CHECK_EXCEPTION(twin.setAlphaUpdate("sideways"), ompl::Exception,
+                          [](const ompl::Exception &e) { return mentions(e, "alpha_update", "sideways"); });
+    BOOST_CHECK_EXCEPTION(twin.setSwitchingUpdate("maybe"), ompl::Exception,
+                          [](const ompl::Exception &e) { return mentions(e, "switching_update", "maybe"); });
+    BOOST_CHECK_EXCEPTION(twin.setStepSize(0.0), ompl::Exception,
+                          [](const ompl::Exception &e) { return mentions(e, "step_size", "0"); });
+    BOOST_CHECK_EXCEPTION(twin.setClearanceThreshold(-3.0), ompl::Exception,
+                          [](const ompl::Exception &e) { return mentions(e, "clearance_threshold", "-3"); });
+    BOOST_CHECK_EXCEPTION(twin.setStickWeight(-0.5), ompl::Exception,
+                          [](const ompl::Exception &e) { return mentions(e, "stick_weight", "-0.5"); });
+    BOOST_CHECK_EXCEPTION(twin.setStepping("alternate"), ompl::Exception,
+                          [](const ompl::Exception &e) { return mentions(e, "stepping", "alternate"); });
+    BOOST_CHECK_EXCEPTION(twin.setHabitat("moon"), ompl::Exception,
+                          [](const ompl::Exception &e) { return mentions(e, "habitat", "moon"); });
+
+    BOOST_TEST(twin.params().setParam("alpha_update", "decreasing"));
+    BOOST_TEST(twin.getAlphaUpdate() == "decreasing");
+    BOOST_TEST(twin.params().setParam("nests", "30"));
+    BOOST_TEST(twin.optimizer().getNestCount() == 30u);
+    BOOST_TEST(twin.params().setParam("max_eggs", "6"));
+    BOOST_TEST(twin.optimizer().getMaxEggs() == 6u);
+
+    CuckooSearchPlanner cs(setup.spaceInformation());
+    BOOST_CHECK_EXCEPTION(cs.setDiscoveryProbability(1.5), ompl::Exception,
+                          [](const ompl::Exception &e) { return mentions(e, "discovery_probability", "1.5"); });
+    BOOST_CHECK_EXCEPTION(cs.setNestCount(1), ompl::Exception,
+                          [](const ompl::Exception &e) { return mentions(e, "nests", "1"); });
+    BOOST_CHECK_EXCEPTION(cs.setStepScale(0.0), ompl::Exception,
+                          [](const ompl::Exception &e) { return mentions(e, "step_scale", "0"); });
+    BOOST_TEST(cs.params().setParam("discovery_probability", "0.3"));
+    BOOST_TEST(cs.optimizer().getDiscoveryProbability() == 0.3);
+}
+
+BOOST_AUTO_TEST_CASE(plans_in_a_plain_real_vector_space_with_a_goal_region)
+{
+    auto space = std::make_shared<ob::RealVectorStateSpace>(2);
+    space->setBounds(0.0, 100.0);
+    ompl::geometric::SimpleSetup ss(space);
+    // A disc of radius 10 at (50, 14), across the straight line from start to goal.
+    ss.setStateValidityChecker([](const ob::State *state) {
+        const auto *s = state->as<ob::RealVectorStateSpace::StateType>();
+        return std::hypot(s->values[0] - 50.0, s->values[1] - 14.0) > 10.0;
+    });
+    ob::ScopedState<> start(space);
+    start[0] = 10.0;
+    start[1] = 10.0;
+    ss.setStartState(start);
+    ss.setGoal(std::make_shared<DiscGoal>(ss.getSpaceInformation(), 90.0, 10.0));
+    auto planner = std::make_shared<TwinMCS>(ss.getSpaceInformation());
+    planner->setStepSize(4.0);
+    ss.setPlanner(planner);
+    const ob::PlannerStatus status = ss.solve(20.0);
+    BOOST_TEST((status == ob::PlannerStatus::EXACT_SOLUTION), status.asString());
+    BOOST_TEST(ss.haveSolutionPath());
+    BOOST_TEST(ss.getSolutionPath().check());
+    BOOST_TEST(planner->getStepCount() > 0u);
+}
