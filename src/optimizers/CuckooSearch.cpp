@@ -35,28 +35,19 @@ namespace twinmcs
 
     void CuckooSearch::setDiscoveryProbability(double pa)
     {
-        if (!(pa > 0.0 && pa < 1.0))
-        {
-            throw ompl::Exception(kName, "discoveryProbability must be in (0, 1), given " + detail::formatValue(pa));
-        }
+        detail::requireParameter(pa > 0.0 && pa < 1.0, kName, "discoveryProbability", "in (0, 1)", pa);
         discoveryProbability_ = pa;
     }
 
     void CuckooSearch::setLevyExponent(double beta)
     {
-        if (!(beta > 0.0 && beta < 2.0))
-        {
-            throw ompl::Exception(kName, "levyExponent must be in (0, 2), given " + detail::formatValue(beta));
-        }
+        detail::requireParameter(beta > 0.0 && beta < 2.0, kName, "levyExponent", "in (0, 2)", beta);
         levy_ = LevyFlight(beta);
     }
 
     void CuckooSearch::setStepScale(double scale)
     {
-        if (!(std::isfinite(scale) && scale > 0.0))
-        {
-            throw ompl::Exception(kName, "stepScale must be finite and > 0, given " + detail::formatValue(scale));
-        }
+        detail::requireParameter(std::isfinite(scale) && scale > 0.0, kName, "stepScale", "finite and > 0", scale);
         stepScale_ = scale;
     }
 

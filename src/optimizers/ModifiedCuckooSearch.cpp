@@ -102,58 +102,37 @@ namespace twinmcs
 
     void ModifiedCuckooSearch::setInitialSwitchingProbability(double p)
     {
-        if (!(p > 0.0 && p <= 1.0))
-        {
-            throw ompl::Exception(kName, "initialSwitchingProbability must be in (0, 1], given " +
-                                             detail::formatValue(p));
-        }
+        detail::requireParameter(p > 0.0 && p <= 1.0, kName, "initialSwitchingProbability", "in (0, 1]", p);
         initialSwitching_ = p;
     }
 
     void ModifiedCuckooSearch::setSwitchingClamp(double clamp)
     {
-        if (!(clamp > 0.0 && clamp <= 1.0))
-        {
-            throw ompl::Exception(kName, "switchingClamp must be in (0, 1], given " + detail::formatValue(clamp));
-        }
+        detail::requireParameter(clamp > 0.0 && clamp <= 1.0, kName, "switchingClamp", "in (0, 1]", clamp);
         switchingClamp_ = clamp;
     }
 
     void ModifiedCuckooSearch::setMaxStepSize(double alphaMax)
     {
-        if (!(std::isfinite(alphaMax) && alphaMax > 0.0))
-        {
-            throw ompl::Exception(kName, "maxStepSize must be finite and > 0, given " + detail::formatValue(alphaMax));
-        }
+        detail::requireParameter(std::isfinite(alphaMax) && alphaMax > 0.0, kName, "maxStepSize", "finite and > 0", alphaMax);
         maxStep_ = alphaMax;
     }
 
     void ModifiedCuckooSearch::setInitialStepFraction(double fraction)
     {
-        if (!(fraction > 0.0 && fraction <= 1.0))
-        {
-            throw ompl::Exception(kName, "initialStepFraction must be in (0, 1], given " +
-                                             detail::formatValue(fraction));
-        }
+        detail::requireParameter(fraction > 0.0 && fraction <= 1.0, kName, "initialStepFraction", "in (0, 1]", fraction);
         initialStepFraction_ = fraction;
     }
 
     void ModifiedCuckooSearch::setLevyExponent(double beta)
     {
-        if (!(beta > 0.0 && beta < 2.0))
-        {
-            throw ompl::Exception(kName, "levyExponent must be in (0, 2), given " + detail::formatValue(beta));
-        }
+        detail::requireParameter(beta > 0.0 && beta < 2.0, kName, "levyExponent", "in (0, 2)", beta);
         levy_ = LevyFlight(beta);
     }
 
     void ModifiedCuckooSearch::setEggLayingCoefficient(double coefficient)
     {
-        if (!(std::isfinite(coefficient) && coefficient > 0.0))
-        {
-            throw ompl::Exception(kName, "eggLayingCoefficient must be finite and > 0, given " +
-                                             detail::formatValue(coefficient));
-        }
+        detail::requireParameter(std::isfinite(coefficient) && coefficient > 0.0, kName, "eggLayingCoefficient", "finite and > 0", coefficient);
         eggLayingCoefficient_ = coefficient;
     }
 

@@ -3,6 +3,8 @@
 
 #include <twinmcs/optimizers/StepOptimizer.h>
 
+#include <ompl/util/Exception.h>
+
 #include <cmath>
 #include <cstddef>
 #include <string>
@@ -13,6 +15,18 @@ namespace twinmcs::detail
 {
     /** A value for an error message: up to 12 significant digits, "nan" and "inf" as such. */
     std::string formatValue(double value);
+
+    /**
+     * Validates a parameter setting.
+     * @throws ompl::Exception(who, "<name> must be <range>, given <value>") unless `ok`.
+     */
+    inline void requireParameter(bool ok, const char *who, const char *name, const char *range, double value)
+    {
+        if (!ok)
+        {
+            throw ompl::Exception(who, std::string(name) + " must be " + range + ", given " + formatValue(value));
+        }
+    }
 
     /**
      * Checks a problem before a search.
