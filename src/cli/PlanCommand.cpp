@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
+#include "CommandLine.h"
 #include "Commands.h"
 
 #include <twinmcs/io/PlanJson.h>
@@ -54,22 +55,11 @@ namespace twinmcs
             "iterations", po::value(&request.maxIterations)->default_value(0),
             "also stop after N planner iterations (0: no such bound); makes anytime planners reproducible")(
             "verbose", "show OMPL's informational messages");
-        po::options_description hidden;
-        hidden.add_options()("scenario", po::value(&scenarioPath)->required());
-        po::options_description all;
-        all.add(options).add(hidden);
-        po::positional_options_description positional;
-        positional.add("scenario", 1);
         po::variables_map vm;
         try
         {
-            po::store(po::command_line_parser(args).options(all).positional(positional).run(), vm);
-            if (vm.count("help"))
-            {
-                std::cout << options << "\n";
+            if (!parseScenarioCommand(args, options, scenarioPath, vm))
                 return kExitOk;
-            }
-            po::notify(vm);
             if (!(request.timeLimit > 0.0))
                 throw po::error("--time-limit must be positive, got " + std::to_string(request.timeLimit));
             for (const std::string &p : params)

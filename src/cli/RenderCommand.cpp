@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
+#include "CommandLine.h"
 #include "Commands.h"
 
 #include <twinmcs/io/PlanError.h>
@@ -56,22 +57,11 @@ namespace twinmcs
             "image pixels per world pixel")(
             "time", po::value(&renderOptions.time),
             "draw obstacles and pairs where they are at this time, s (>= 0)");
-        po::options_description hidden;
-        hidden.add_options()("scenario", po::value(&scenarioPath)->required());
-        po::options_description all;
-        all.add(options).add(hidden);
-        po::positional_options_description positional;
-        positional.add("scenario", 1);
         po::variables_map vm;
         try
         {
-            po::store(po::command_line_parser(args).options(all).positional(positional).run(), vm);
-            if (vm.count("help"))
-            {
-                std::cout << options << "\n";
+            if (!parseScenarioCommand(args, options, scenarioPath, vm))
                 return kExitOk;
-            }
-            po::notify(vm);
             if (!(std::isfinite(renderOptions.scale) && renderOptions.scale > 0.0))
                 throw po::error("--scale must be positive, got " + std::to_string(renderOptions.scale));
             if (!hasImageEnding(outPath))
