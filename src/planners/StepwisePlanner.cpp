@@ -490,47 +490,28 @@ namespace twinmcs
             strict = false;
             bool moved = false;
             if (view_ && prioritised_ && view_->pairCount() > 1)
-            {
                 moved = prioritisedStep(current, problem, next, ptc);
-                ++steps_;
-                if (moved)
-                {
-                    stallsInRow = 0;
-                    path_.push_back(si_->cloneState(next));
-                    double distance = std::numeric_limits<double>::infinity();
-                    exact_ = goal.isSatisfied(next, &distance);
-                    if (exact_ || distance < bestDistance)
-                    {
-                        bestDistance = distance;
-                        bestIndex = path_.size() - 1;
-                    }
-                    bestDistance_ = bestDistance;
-                }
-                else
-                {
-                    ++stalls_;
-                    if (++stallsInRow >= maxStalls_)
-                        break;
-                }
-                continue;
-            }
-            StepResult result = optimizer_->minimize(problem, rng_, ptc);
-            evaluations_ += result.evaluations;
-            moved = !fitness_.isPenalized(result.fitness) && decode(result.best, current, next);
-            if (moved && !si_->checkMotion(current, next))
+            else
             {
-                // The chosen state is valid but the motion to it is not: search again with the motion
-                // checked for every candidate.
-                moved = false;
-                if (!ptc)
+                StepResult result = optimizer_->minimize(problem, rng_, ptc);
+                evaluations_ += result.evaluations;
+                moved = !fitness_.isPenalized(result.fitness) && decode(result.best, current, next);
+                if (moved && !si_->checkMotion(current, next))
                 {
-                    strict = true;
-                    result = optimizer_->minimize(problem, rng_, ptc);
-                    evaluations_ += result.evaluations;
-                    moved = !fitness_.isPenalized(result.fitness) && decode(result.best, current, next) &&
-                            si_->checkMotion(current, next);
+                    // The chosen state is valid but the motion to it is not: search again with the motion
+                    // checked for every candidate.
+                    moved = false;
+                    if (!ptc)
+                    {
+                        strict = true;
+                        result = optimizer_->minimize(problem, rng_, ptc);
+                        evaluations_ += result.evaluations;
+                        moved = !fitness_.isPenalized(result.fitness) && decode(result.best, current, next) &&
+                                si_->checkMotion(current, next);
+                    }
                 }
             }
+            // A step that finds no feasible move is a wait; it still counts as a step.
             ++steps_;
             if (!moved)
             {
