@@ -36,13 +36,7 @@ namespace
             return -1;
         auto &path = static_cast<ompl::geometric::PathGeometric &>(*pdef->getSolutionPath());
         ompl::geometric::PathSimplifier(si, pdef->getGoal()).simplify(path, 10.0);
-        Plan plan;
-        plan.scenario = setup.scenario().name();
-        plan.planner = "rrtconnect";
-        plan.status = PlanStatus::Approximate;
-        plan.pairs = setup.toPlanPairs(path);
-        setup.addMetrics(plan);
-        return validator.validate(plan).empty() ? 0 : 1;
+        return validator.validate(setup.makePlan(path, "rrtconnect", 0, 0.0)).empty() ? 0 : 1;
     }
 }  // namespace
 

@@ -36,14 +36,7 @@ int main(int argc, char **argv)
             return 1;
         ss.simplifySolution();
 
-        twinmcs::Plan plan;
-        plan.scenario = scenario.name();
-        plan.planner = "rrtconnect";
-        plan.seed = 5;
-        plan.status = twinmcs::PlanStatus::Exact;
-        plan.planningTime = ss.getLastPlanComputationTime();
-        plan.pairs = setup.toPlanPairs(ss.getSolutionPath());
-        setup.addMetrics(plan);
+        const twinmcs::Plan plan = setup.makePlan(ss.getSolutionPath(), "rrtconnect", 5, ss.getLastPlanComputationTime());
         std::cout << twinmcs::writePlanJson(plan) << "\n";
         return 0;
     }

@@ -42,14 +42,7 @@ int main(int argc, char **argv)
         if (status != ompl::base::PlannerStatus::EXACT_SOLUTION)
             return 1;
 
-        twinmcs::Plan plan;
-        plan.scenario = scenario.name();
-        plan.planner = "twin-mcs";
-        plan.seed = seed;
-        plan.status = twinmcs::PlanStatus::Exact;
-        plan.planningTime = ss.getLastPlanComputationTime();
-        plan.pairs = setup.toPlanPairs(ss.getSolutionPath());
-        setup.addMetrics(plan);
+        const twinmcs::Plan plan = setup.makePlan(ss.getSolutionPath(), "twin-mcs", seed, ss.getLastPlanComputationTime());
         std::cout << twinmcs::writePlanJson(plan) << "\n";
         return 0;
     }

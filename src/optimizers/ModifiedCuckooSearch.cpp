@@ -188,6 +188,16 @@ namespace twinmcs
                     radiusScale[i] = eggLayingRadius(eggLayingCoefficient_, eggCount[i], totalEggs, 1.0);
                 }
 
+                // Egg i is its nest moved by `offset`, clipped to the box.
+                const auto layEgg = [&](std::size_t i) {
+                    const std::vector<double> &x = pop.nests[i];
+                    std::vector<double> &egg = pop.eggs[i];
+                    for (std::size_t k = 0; k < dim; ++k)
+                    {
+                        egg[k] = detail::clip(x[k] + offset[k], lower[k], upper[k], x[k]);
+                    }
+                };
+
                 // 2. Global walk (Eq. 2): C + alpha * Levy(beta), within the ELR.
                 const auto levyOffset = [&](std::vector<double> &o) {
                     for (double &component : o)
@@ -198,12 +208,7 @@ namespace twinmcs
                 for (std::size_t i = 0; i < n; ++i)
                 {
                     drawWithinRadius(offset, width, radiusScale[i], maxRedraws_, levyOffset);
-                    const std::vector<double> &x = pop.nests[i];
-                    std::vector<double> &egg = pop.eggs[i];
-                    for (std::size_t k = 0; k < dim; ++k)
-                    {
-                        egg[k] = detail::clip(x[k] + offset[k], lower[k], upper[k], x[k]);
-                    }
+                    layEgg(i);
                 }
                 if (!pop.replaceWhereNotWorse(evaluator))
                 {
@@ -233,12 +238,7 @@ namespace twinmcs
                         }
                     };
                     drawWithinRadius(offset, width, radiusScale[i], maxRedraws_, localOffset);
-                    const std::vector<double> &x = pop.nests[i];
-                    std::vector<double> &egg = pop.eggs[i];
-                    for (std::size_t k = 0; k < dim; ++k)
-                    {
-                        egg[k] = detail::clip(x[k] + offset[k], lower[k], upper[k], x[k]);
-                    }
+                    layEgg(i);
                 }
                 if (!pop.replaceWhereNotWorse(evaluator))
                 {

@@ -152,10 +152,11 @@ namespace twinmcs
                 if (simplified.check())
                     path = simplified;
             }
-            plan.pairs = setup.toPlanPairs(path);
-            if (plan.status == PlanStatus::Exact && !setup.reachesGoal(path.getStates().back()))
+            // Exact only if the planner says so and the path's end really reaches the goal.
+            const bool approximate = plan.status == PlanStatus::Approximate;
+            plan = setup.makePlan(path, request.planner, request.seed, 0.0);
+            if (approximate)
                 plan.status = PlanStatus::Approximate;
-            setup.addMetrics(plan);
         }
         plan.planningTime = ompl::time::seconds(ompl::time::now() - started);
         return plan;

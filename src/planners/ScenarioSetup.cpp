@@ -199,4 +199,19 @@ namespace twinmcs
                                        {"performance", m.performance}};
         }
     }
+
+    Plan ScenarioSetup::makePlan(const ompl::geometric::PathGeometric &path, const std::string &planner,
+                                 std::uint64_t seed, double planningTime) const
+    {
+        Plan plan;
+        plan.scenario = scenario_.name();
+        plan.planner = planner;
+        plan.seed = seed;
+        plan.status = path.getStateCount() > 0 && reachesGoal(path.getState(path.getStateCount() - 1)) ? PlanStatus::Exact
+                                                                                          : PlanStatus::Approximate;
+        plan.planningTime = planningTime;
+        plan.pairs = toPlanPairs(path);
+        addMetrics(plan);
+        return plan;
+    }
 }  // namespace twinmcs

@@ -11,6 +11,7 @@
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/geometric/PathGeometric.h>
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -64,6 +65,14 @@ namespace twinmcs
 
         /** Fills plan.metrics from plan.pairs (path_length, steps, turns and the extended figures). */
         void addMetrics(Plan &plan) const;
+
+        /**
+         * The plan of a solution path: this scenario's name, `planner`, `seed`, status exact if the path's
+         * last state reaches the goal (reachesGoal()) and approximate otherwise, the timed waypoints of
+         * toPlanPairs(), the metrics of addMetrics(), and `planningTime` (s).
+         */
+        Plan makePlan(const ompl::geometric::PathGeometric &path, const std::string &planner, std::uint64_t seed,
+                      double planningTime) const;
 
     private:
         /** The joint start (start = true) or goal state. */
