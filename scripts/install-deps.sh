@@ -11,6 +11,7 @@ packages=(
   libfcl-dev libccd-dev libeigen3-dev
   libyaml-cpp-dev nlohmann-json3-dev libcairo2-dev
   libbenchmark-dev
+  clang libclang-rt-dev             # clang++ 14 with libFuzzer and its sanitizer runtimes (scripts/fuzz.sh)
 )
 missing=()
 for p in "${packages[@]}"; do

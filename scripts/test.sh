@@ -1,9 +1,13 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: BSD-3-Clause
-# The README's second command (and CI's): installs what is needed, builds, and runs the whole test suite.
+# The README's second command (and CI's): installs what is needed, builds, and runs the whole test suite; then
+# runs it again built with AddressSanitizer and UndefinedBehaviorSanitizer (build-asan), and a short fuzzing pass
+# (build-fuzz; TWINMCS_FUZZ_RUNS executions per target, default 20000).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 bash "$root/scripts/install-deps.sh"
 bash "$root/scripts/build.sh"
 cd "$root/build"
 ctest --output-on-failure -j"$(nproc)"
+bash "$root/scripts/test-asan.sh"
+bash "$root/scripts/fuzz.sh" "${TWINMCS_FUZZ_RUNS:-20000}"

@@ -9,9 +9,11 @@
 #include <boost/geometry/algorithms/is_simple.hpp>
 #include <boost/geometry/algorithms/is_valid.hpp>
 #include <boost/geometry/algorithms/validity_failure_type.hpp>
+#include <boost/geometry/core/exception.hpp>
 #include <boost/geometry/geometries/point_xy.hpp>
 #include <boost/geometry/geometries/polygon.hpp>
 #pragma GCC diagnostic pop
+#include <boost/numeric/conversion/converter_policies.hpp>
 
 #include <algorithm>
 
@@ -23,38 +25,57 @@ namespace twinmcs
         using Point = bg::model::d2::point_xy<double>;
         // Counter-clockwise, open (the last point does not repeat the first), as scenario files write them.
         using Polygon = bg::model::polygon<Point, false, false>;
+
+        std::optional<std::string> boostGeometryProblem(const std::vector<Vec2> &points)
+        {
+            Polygon polygon;
+            for (const Vec2 &p : points)
+                polygon.outer().emplace_back(p.x(), p.y());
+            const double area = bg::area(polygon);
+            if (area == 0.0)
+                return std::string("encloses no area");
+            if (area < 0.0)
+                std::reverse(polygon.outer().begin(), polygon.outer().end());
+
+            bg::validity_failure_type failure = bg::no_failure;
+            if (!bg::is_valid(polygon, failure))
+            {
+                switch (failure)
+                {
+                    case bg::failure_few_points:
+                        return std::string("a polygon needs at least 3 distinct points");
+                    case bg::failure_wrong_topological_dimension:
+                        return std::string("encloses no area");
+                    case bg::failure_spikes:
+                        return std::string("has a spike (an edge folds back onto its neighbour)");
+                    case bg::failure_self_intersections:
+                        return std::string("crosses itself (Boost.Geometry found intersecting edges)");
+                    default:
+                        return "is not a valid polygon (Boost.Geometry failure " + std::to_string(failure) + ")";
+                }
+            }
+            if (!bg::is_simple(polygon))
+                return std::string("is not simple (Boost.Geometry found a repeated point or a spike)");
+            return std::nullopt;
+        }
     }  // namespace
 
     std::optional<std::string> polygonProblem(const std::vector<Vec2> &points)
     {
-        Polygon polygon;
-        for (const Vec2 &p : points)
-            polygon.outer().emplace_back(p.x(), p.y());
-        const double area = bg::area(polygon);
-        if (area == 0.0)
-            return std::string("encloses no area");
-        if (area < 0.0)
-            std::reverse(polygon.outer().begin(), polygon.outer().end());
-
-        bg::validity_failure_type failure = bg::no_failure;
-        if (!bg::is_valid(polygon, failure))
+        // Boost.Geometry rescales the points to 64-bit integers for its robust intersection tests, and throws
+        // when a coordinate does not fit (about 1e19 px and beyond): such a polygon cannot be checked.
+        try
         {
-            switch (failure)
-            {
-                case bg::failure_few_points:
-                    return std::string("a polygon needs at least 3 distinct points");
-                case bg::failure_wrong_topological_dimension:
-                    return std::string("encloses no area");
-                case bg::failure_spikes:
-                    return std::string("has a spike (an edge folds back onto its neighbour)");
-                case bg::failure_self_intersections:
-                    return std::string("crosses itself (Boost.Geometry found intersecting edges)");
-                default:
-                    return "is not a valid polygon (Boost.Geometry failure " + std::to_string(failure) + ")";
-            }
+            return boostGeometryProblem(points);
         }
-        if (!bg::is_simple(polygon))
-            return std::string("is not simple (Boost.Geometry found a repeated point or a spike)");
-        return std::nullopt;
+        catch (const boost::numeric::bad_numeric_cast &e)
+        {
+            return std::string("cannot be checked for self-crossings: its coordinates are too large ") +
+                   "(Boost.Geometry: " + e.what() + ")";
+        }
+        catch (const bg::exception &e)
+        {
+            return std::string("cannot be checked for self-crossings (Boost.Geometry: ") + e.what() + ")";
+        }
     }
 }  // namespace twinmcs

@@ -1,0 +1,137 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#define BOOST_TEST_MODULE test_io_fuzz_regressions
+#include <boost/test/unit_test.hpp>
+
+#include "FuzzHarness.h"
+
+#include <twinmcs/io/PlanJson.h>
+#include <twinmcs/io/ScenarioLoader.h>
+
+#include <algorithm>
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iterator>
+#include <string>
+#include <typeinfo>
+#include <vector>
+
+using namespace twinmcs;
+namespace utf = boost::unit_test;
+
+namespace
+{
+    // The files of a folder, sorted by name (none if the folder does not exist).
+    std::vector<std::filesystem::path> filesIn(const std::string &dir)
+    {
+        std::vector<std::filesystem::path> files;
+        if (!std::filesystem::is_directory(dir))
+            return files;
+        for (const auto &entry : std::filesystem::directory_iterator(dir))
+            if (entry.is_regular_file())
+                files.push_back(entry.path());
+        std::sort(files.begin(), files.end());
+        return files;
+    }
+
+    std::string bytesOf(const std::filesystem::path &path)
+    {
+        std::ifstream in(path, std::ios::binary);
+        BOOST_REQUIRE_MESSAGE(in, "cannot open " << path);
+        return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    }
+
+    /**
+     * Feeds every file of `dir` to `run` (the fuzz target's entry point) and checks the contract: a result,
+     * never an exception. A file named "accepted-..." must be read and one named "refused-..." refused
+     * (with a message); other names only need the contract. Returns the number of files.
+     */
+    std::size_t replay(const std::string &dir, const std::function<FuzzOutcome(const std::string &)> &run)
+    {
+        const std::vector<std::filesystem::path> files = filesIn(dir);
+        for (const std::filesystem::path &file : files)
+        {
+            const std::string name = file.filename().string();
+            BOOST_TEST_CONTEXT(file.string())
+            {
+                try
+                {
+                    const FuzzOutcome outcome = run(bytesOf(file));
+                    if (name.rfind("accepted-", 0) == 0)
+                        BOOST_CHECK_MESSAGE(outcome.accepted, "refused: " << outcome.message);
+                    if (name.rfind("refused-", 0) == 0)
+                        BOOST_CHECK_MESSAGE(!outcome.accepted, "accepted, but the file name says refused");
+                    if (!outcome.accepted)
+                        BOOST_TEST(!outcome.message.empty());
+                }
+                catch (const std::exception &e)
+                {
+                    BOOST_ERROR("contract broken: " << typeid(e).name() << ": " << e.what());
+                }
+            }
+        }
+        return files.size();
+    }
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(scenario_loader_regressions, *utf::timeout(120))
+{
+    replay("tests/data/fuzz-regressions/fuzz_scenario_loader", fuzzScenarioInput);
+}
+
+BOOST_AUTO_TEST_CASE(huge_polygon_coordinates_refused)
+{
+    // Found by fuzz_scenario_loader: Boost.Geometry's self-crossing check threw
+    // boost::numeric::positive_overflow (not a ScenarioError) for a vertex coordinate of 1e19 or more.
+    const std::string file = "tests/data/fuzz-regressions/fuzz_scenario_loader/refused-polygon-coordinate-1e19.yaml";
+    BOOST_CHECK_EXCEPTION(loadScenario(file), ScenarioError, [&](const ScenarioError &e) {
+        return e.keyPath() == "obstacles[0].points" &&
+               e.reason().rfind("cannot be checked for self-crossings: its coordinates are too large", 0) == 0;
+    });
+}
+
+BOOST_AUTO_TEST_CASE(huge_plan_times_refused, *utf::timeout(60))
+{
+    // Found by fuzz_plan_reader: with moving obstacles, PlanValidator's work grows with a plan's duration, and
+    // a 300-byte plan that waits 1e9 s (or 1e300 s) kept `twinmcs validate` busy for minutes (or for ever).
+    const std::string file = "tests/data/fuzz-regressions/fuzz_plan_reader/refused-dynamic-wait-1e9s.json";
+    BOOST_CHECK_EXCEPTION(readPlanFile(file), PlanError, [&](const PlanError &e) {
+        return e.keyPath() == "pairs[0].waypoints[1][0]" &&
+               e.reason().find("within +-1000000 s") != std::string::npos &&
+               e.reason().find("got 1000000000") != std::string::npos;
+    });
+    // The writer refuses the same, so that `twinmcs plan` never writes a plan it cannot read.
+    Plan plan = readPlanFile("tests/data/fuzz-regressions/fuzz_plan_reader/accepted-dynamic-wait-1e4s.json");
+    plan.pairs[0].waypoints[1][0] = 2.0 * kMaxPlanTime;
+    BOOST_CHECK_THROW(writePlanJson(plan), PlanError);
+}
+
+BOOST_AUTO_TEST_CASE(plan_reader_regressions, *utf::timeout(120))
+{
+    const PlanFuzzContext context(".");
+    replay("tests/data/fuzz-regressions/fuzz_plan_reader",
+           [&](const std::string &bytes) { return fuzzPlanInput(bytes, context); });
+}
+
+BOOST_AUTO_TEST_CASE(plan_seed_corpus_is_read, *utf::timeout(120))
+{
+    // The plans of fuzz/corpus/plans/ are real `twinmcs plan` output: all of them must be read and validated.
+    const PlanFuzzContext context(".");
+    const std::size_t count = replay("fuzz/corpus/plans", [&](const std::string &bytes) {
+        const FuzzOutcome outcome = fuzzPlanInput(bytes, context);
+        BOOST_CHECK_MESSAGE(outcome.accepted, "refused: " << outcome.message);
+        return outcome;
+    });
+    BOOST_TEST(count >= 4u);
+}
+
+BOOST_AUTO_TEST_CASE(scenario_seed_corpus_keeps_the_contract, *utf::timeout(120))
+{
+    // The fuzzer's scenario seeds: the shipped scenarios are read, every bad fixture is refused.
+    for (const std::filesystem::path &file : filesIn("scenarios"))
+        if (file.extension() == ".yaml")
+            BOOST_CHECK_MESSAGE(fuzzScenarioInput(bytesOf(file)).accepted, file << " is refused");
+    for (const std::filesystem::path &file : filesIn("tests/data/bad"))
+        BOOST_CHECK_MESSAGE(!fuzzScenarioInput(bytesOf(file)).accepted, file << " is accepted");
+}
