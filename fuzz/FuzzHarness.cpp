@@ -7,6 +7,7 @@
 #include <twinmcs/model/ModelError.h>
 
 #include <cmath>
+#include <cstddef>
 #include <cstring>
 #include <optional>
 #include <vector>
@@ -18,23 +19,10 @@ namespace twinmcs
         constexpr const char *kScenarioSource = "fuzz.yaml";
         constexpr const char *kPlanSource = "fuzz.json";
 
-        // Known issue of PlanValidator (fuzz/known-issues/README.md): its time bisection bounds the motion of
-        // every point of a pair by the pair's reach, half its centre distance, so its work grows linearly with
-        // the centre distance of a pair that breaks the stick tolerance (one robot coordinate of 1e9 px takes
-        // minutes). Such a pair is invalid anyway; until the validator leaves it out of its motion checks, a
-        // plan with a centre distance beyond this many times stick.length + stick.tolerance is read, written
-        // and read again, but not validated.
-        constexpr double kKnownSlowSeparation = 10.0;
-
-        bool hasFarApartRobots(const Plan &plan, const Scenario &scenario)
-        {
-            const double limit = kKnownSlowSeparation * (scenario.stick().length() + scenario.stick().tolerance());
-            for (const PlanPair &pair : plan.pairs)
-                for (const Waypoint &w : pair.waypoints)
-                    if (!(std::hypot(w[3] - w[1], w[4] - w[2]) <= limit))
-                        return true;
-            return false;
-        }
+        // The validators' work budget, interval splits: a plan that grazes something for long is stopped (and
+        // reported) after this many, so that one input takes at most about 0.1 s, or 1 s with sanitizers. The
+        // plans of the seed corpus need a few thousand.
+        constexpr std::size_t kFuzzWorkBudget = 20000;
 
         // A refusal must name the source and give a reason: "<source>: [<key path>: ]<reason>".
         FuzzOutcome refusal(const InputError &e, const std::string &source)
@@ -116,9 +104,10 @@ namespace twinmcs
     }
 
     PlanFuzzContext::PlanFuzzContext(const std::string &root)
-      : staticValidator_(std::make_unique<const PlanValidator>(loadScenario(root + "/scenarios/paper-static-8.yaml")))
-      , dynamicValidator_(
-            std::make_unique<const PlanValidator>(loadScenario(root + "/scenarios/paper-dynamic-8.yaml")))
+      : staticValidator_(std::make_unique<const PlanValidator>(loadScenario(root + "/scenarios/paper-static-8.yaml"),
+                                                               kFuzzWorkBudget))
+      , dynamicValidator_(std::make_unique<const PlanValidator>(
+            loadScenario(root + "/scenarios/paper-dynamic-8.yaml"), kFuzzWorkBudget))
     {
     }
 
@@ -162,10 +151,7 @@ namespace twinmcs
         if (const std::string changed = difference(plan, again); !changed.empty())
             throw FuzzContractViolation("a plan read, written and read again differs in " + changed);
 
-        const PlanValidator &validator = context.validatorFor(plan.scenario);
-        if (hasFarApartRobots(plan, validator.scenario()))
-            return {true, ""};
-        const std::vector<Violation> violations = validator.validate(plan);
+        const std::vector<Violation> violations = context.validatorFor(plan.scenario).validate(plan);
         for (std::size_t k = 0; k < violations.size(); ++k)
         {
             if (violations[k].what.empty() || std::isnan(violations[k].time))

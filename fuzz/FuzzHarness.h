@@ -43,7 +43,7 @@ namespace twinmcs
     /**
      * The scenarios that fuzzed plans are validated against, loaded once: scenarios/paper-static-8.yaml and
      * scenarios/paper-dynamic-8.yaml (same pairs and world; three obstacles of the second one move), read
-     * relative to `root`, the repository root.
+     * relative to `root`, the repository root. Their work budget is 20,000 interval splits per plan.
      */
     class PlanFuzzContext
     {
@@ -66,9 +66,8 @@ namespace twinmcs
      * Runs readPlanJson() on `bytes` (named "fuzz.json" in messages) and checks its contract: it returns a
      * Plan or throws PlanError with a message as for scenarios. An accepted plan must be written again by
      * writePlanJson() and read back bit for bit the same, and is then validated by PlanValidator
-     * (context.validatorFor(plan.scenario)), which must return violations with a text, sorted by time; a
-     * plan whose robots of one pair are far more than a stick length apart is not validated (a known issue,
-     * see fuzz/known-issues/README.md).
+     * (context.validatorFor(plan.scenario), with a work budget of 20,000 interval splits), which must return
+     * violations with a text, sorted by time.
      * @throws FuzzContractViolation if the contract is broken; any other exception than PlanError is
      *         passed on unchanged (also a finding).
      */

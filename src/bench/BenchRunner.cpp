@@ -17,6 +17,7 @@
 #include <climits>
 #include <cmath>
 #include <csignal>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -47,6 +48,20 @@ namespace twinmcs
         constexpr int kBarWidth = 24;
         constexpr int kLineBuckets = 20;
         constexpr int kExecFailed = 127;
+
+        // Whether this build runs under AddressSanitizer (GCC and clang predefine __SANITIZE_ADDRESS__; older
+        // clang only answers __has_feature): its children, the same executable, are then sanitized too.
+#if defined(__SANITIZE_ADDRESS__)
+        constexpr bool kAddressSanitized = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+        constexpr bool kAddressSanitized = true;
+#else
+        constexpr bool kAddressSanitized = false;
+#endif
+#else
+        constexpr bool kAddressSanitized = false;
+#endif
 
         double secondsSince(Clock::time_point start)
         {
@@ -99,6 +114,27 @@ namespace twinmcs
             argv.push_back(nullptr);
             rlimit limit{};
             limit.rlim_cur = limit.rlim_max = static_cast<rlim_t>(memoryLimitMb * 1024.0 * 1024.0);
+            const bool addressLimit = memoryLimitMb > 0.0 && !kAddressSanitized;
+            // A sanitized child cannot start under an address-space limit (AddressSanitizer reserves terabytes
+            // of address space for its shadow memory): it gets the sanitizer's own resident-memory limit.
+            std::vector<std::string> environment;
+            for (char **entry = environ; *entry != nullptr; ++entry)
+                if (!kAddressSanitized || std::strncmp(*entry, "ASAN_OPTIONS=", 13) != 0)
+                    environment.emplace_back(*entry);
+            if (kAddressSanitized)
+            {
+                const char *options = std::getenv("ASAN_OPTIONS");
+                std::string asan = "ASAN_OPTIONS=";
+                if (options != nullptr && *options != '\0')
+                    asan += std::string(options) + ":";
+                asan += "hard_rss_limit_mb=" +
+                        std::to_string(memoryLimitMb > 0.0 ? static_cast<long long>(std::ceil(memoryLimitMb)) : 0LL);
+                environment.push_back(asan);
+            }
+            std::vector<char *> envp;
+            for (const std::string &entry : environment)
+                envp.push_back(const_cast<char *>(entry.c_str()));
+            envp.push_back(nullptr);
 
             const pid_t pid = ::fork();
             if (pid == 0)
@@ -107,9 +143,9 @@ namespace twinmcs
                 ::dup2(null, STDIN_FILENO);
                 ::dup2(log, STDOUT_FILENO);
                 ::dup2(log, STDERR_FILENO);
-                if (memoryLimitMb > 0.0)
+                if (addressLimit)
                     ::setrlimit(RLIMIT_AS, &limit);
-                ::execv(argv[0], argv.data());
+                ::execve(argv[0], argv.data(), envp.data());
                 const char message[] = "twinmcs bench: cannot execute the planner process\n";
                 const ssize_t ignored = ::write(STDERR_FILENO, message, sizeof message - 1);
                 (void)ignored;

@@ -2,6 +2,7 @@
 #include <twinmcs/validity/PlanValidator.h>
 
 #include <twinmcs/collision/ConvexDecomposition.h>
+#include <twinmcs/model/ModelError.h>
 #include <twinmcs/model/PairTrajectory.h>
 
 #include <fcl/geometry/shape/box.h>
@@ -239,7 +240,40 @@ namespace twinmcs
         enum class Contact
         {
             Overlap,
-            TooClose
+            TooClose,
+            // The work budget was spent before the interval was certified or a contact found.
+            Unverified
+        };
+
+        /** The interval splits left to one validate() call. */
+        class WorkBudget
+        {
+        public:
+            explicit WorkBudget(std::size_t tests) : left_(tests)
+            {
+            }
+
+            /** Takes one split; false (and nothing taken) once the budget is spent. */
+            bool take()
+            {
+                if (left_ == 0)
+                {
+                    exhausted_ = true;
+                    return false;
+                }
+                --left_;
+                return true;
+            }
+
+            /** True once a split was refused. */
+            bool exhausted() const
+            {
+                return exhausted_;
+            }
+
+        private:
+            std::size_t left_;
+            bool exhausted_{false};
         };
 
         struct Finding
@@ -251,8 +285,11 @@ namespace twinmcs
         // The first contact on [t0, t1] of a moving set whose points move at most `rate` px/s, by bisection
         // in time order. touches(t, g) says whether the set at t, grown by g px, touches what it is checked
         // against; touches(t, 0) is the exact test.
+        // Each split of an interval takes one unit of `budget`; once it is spent, the interval is an Unverified
+        // finding.
         template <typename Touches>
-        std::optional<Finding> firstContact(double t0, double t1, double rate, const Touches &touches)
+        std::optional<Finding> firstContact(double t0, double t1, double rate, const Touches &touches,
+                                            WorkBudget &budget)
         {
             const double tm = 0.5 * (t0 + t1);
             const double delta = 0.5 * (t1 - t0) * rate;
@@ -260,11 +297,22 @@ namespace twinmcs
                 return std::nullopt;
             if (delta < kResolution || !(t0 < tm && tm < t1))
                 return Finding{tm, touches(tm, 0.0) ? Contact::Overlap : Contact::TooClose};
-            if (auto left = firstContact(t0, tm, rate, touches))
+            if (!budget.take())
+                return Finding{t0, Contact::Unverified};
+            if (auto left = firstContact(t0, tm, rate, touches, budget))
                 return left;
             if (touches(tm, 0.0))
                 return Finding{tm, Contact::Overlap};
-            return firstContact(tm, t1, rate, touches);
+            return firstContact(tm, t1, rate, touches, budget);
+        }
+
+        std::string unverifiedText(const std::string &pair, const std::string &what, double time,
+                                   std::size_t budget)
+        {
+            return "checking " + pair + " " + what + " was stopped at t=" + num(time) + ": the work budget of " +
+                   std::to_string(budget) +
+                   " interval splits is spent (the plan stays very close to something for long stretches), so "
+                   "the rest of the plan is not certified";
         }
 
         std::string contactText(const std::string &pair, const std::string &other, const Finding &finding)
@@ -280,6 +328,8 @@ namespace twinmcs
             double time;
             double speed;
             char robot;
+            // False if the work budget was spent first: the interval from `time` on is not certified.
+            bool verified{true};
         };
 
         // The speeds of robot i and robot j at time t on the segment with `rates`, px/s: the centre velocity
@@ -291,7 +341,7 @@ namespace twinmcs
             const Vec2 relative = 0.5 * rates.stretchRate * a + 0.5 * rates.turnRate * pose.separation * n;
             const double speedI = (rates.centerVelocity - relative).norm();
             const double speedJ = (rates.centerVelocity + relative).norm();
-            return speedI >= speedJ ? SpeedFinding{t, speedI, 'i'} : SpeedFinding{t, speedJ, 'j'};
+            return speedI >= speedJ ? SpeedFinding{t, speedI, 'i', true} : SpeedFinding{t, speedJ, 'j', true};
         }
 
         // The first instant on [t0, t1] of segment `rates` where a robot centre is faster than maxSpeed (with
@@ -299,7 +349,7 @@ namespace twinmcs
         // |dc/dt| turning at -dtheta/dt plus (+-ds/dt / 2, +-dtheta/dt * s / 2), which changes at
         // dtheta/dt * ds/dt / 2: so |v| changes at most at |dtheta/dt| * (|dc/dt| + |ds/dt| / 2) px/s^2.
         std::optional<SpeedFinding> firstTooFast(const PairTrajectory &trajectory, const SegmentRates &rates,
-                                                 double t0, double t1, double maxSpeed)
+                                                 double t0, double t1, double maxSpeed, WorkBudget &budget)
         {
             const double limit = maxSpeed * (1.0 + kSpeedSlack);
             const double change =
@@ -311,11 +361,13 @@ namespace twinmcs
                 return std::nullopt;
             if (bound <= maxSpeed * kSpeedSlack || !(t0 < tm && tm < t1))
                 return here.speed > limit ? std::optional<SpeedFinding>(here) : std::nullopt;
-            if (auto left = firstTooFast(trajectory, rates, t0, tm, maxSpeed))
+            if (!budget.take())
+                return SpeedFinding{t0, 0.0, 'i', false};
+            if (auto left = firstTooFast(trajectory, rates, t0, tm, maxSpeed, budget))
                 return left;
             if (here.speed > limit)
                 return here;
-            return firstTooFast(trajectory, rates, tm, t1, maxSpeed);
+            return firstTooFast(trajectory, rates, tm, t1, maxSpeed, budget);
         }
 
         // The fastest robot on [t0, t1] among evenly spaced samples and `known`, for the message.
@@ -341,8 +393,10 @@ namespace twinmcs
 
         using Report = std::function<void(double, const std::string &, std::string)>;
 
-        // Reports, per pair, the first instant a robot centre is faster than maxSpeed (px/s).
-        void checkSpeeds(const std::vector<Track> &tracks, double maxSpeed, const Report &report)
+        // Reports, per pair, the first instant a robot centre is faster than maxSpeed (px/s). Stops, after one
+        // report, once the budget is spent.
+        void checkSpeeds(const std::vector<Track> &tracks, double maxSpeed, const Report &report, WorkBudget &budget,
+                         std::size_t budgetSize)
         {
             for (const Track &track : tracks)
             {
@@ -351,8 +405,14 @@ namespace twinmcs
                 {
                     const SegmentRates rates = ratesOfSegment(trajectory, k);
                     const double t0 = trajectory.waypoints()[k - 1][0], t1 = trajectory.waypoints()[k][0];
-                    if (const auto fast = firstTooFast(trajectory, rates, t0, t1, maxSpeed))
+                    if (const auto fast = firstTooFast(trajectory, rates, t0, t1, maxSpeed, budget))
                     {
+                        if (!fast->verified)
+                        {
+                            report(fast->time, track.name,
+                                   unverifiedText(track.name, "for its speed", fast->time, budgetSize));
+                            return;
+                        }
                         const SpeedFinding peak = sampledPeak(trajectory, rates, t0, t1, *fast);
                         report(fast->time, track.name,
                                track.name + " robot " + fast->robot + " is faster than robot.max_speed " +
@@ -366,8 +426,9 @@ namespace twinmcs
 
         // Reports the first contact of each pair with the world bounds, with each obstacle and with each other
         // pair, on the union of all pairs' waypoint times.
+        // Stops, after one report, once the budget is spent.
         void checkContacts(const Scenario &scenario, const std::vector<Piece> &pieces, const std::vector<Track> &tracks,
-                           const Report &report)
+                           const Report &report, WorkBudget &budget, std::size_t budgetSize)
         {
             std::vector<double> grid;
             for (const Track &track : tracks)
@@ -379,7 +440,7 @@ namespace twinmcs
                 grid.push_back(grid.front());
 
             const double radius = scenario.robot().radius(), width = scenario.stick().width();
-                        const std::size_t obstacleCount = scenario.obstacles().size();
+            const std::size_t obstacleCount = scenario.obstacles().size();
             const std::size_t n = tracks.size();
             std::vector<bool> boundsReported(n, false);
             std::vector<std::vector<bool>> obstacleReported(n, std::vector<bool>(obstacleCount, false));
@@ -405,8 +466,15 @@ namespace twinmcs
                         const auto outside = [&](double t, double grow) {
                             return !strictlyInside(solidAt(track, t, grow).bounds(), scenario.bounds());
                         };
-                        if (const auto finding = firstContact(t0, t1, rate[p], outside))
+                        if (const auto finding = firstContact(t0, t1, rate[p], outside, budget))
                         {
+                            if (finding->contact == Contact::Unverified)
+                            {
+                                report(finding->time, track.name,
+                                       unverifiedText(track.name, "against the world bounds", finding->time,
+                                                      budgetSize));
+                                return;
+                            }
                             report(finding->time, track.name,
                                    finding->contact == Contact::Overlap
                                        ? track.name + " is not strictly inside the world bounds at t=" +
@@ -417,6 +485,7 @@ namespace twinmcs
                     }
 
                     std::vector<std::optional<Finding>> first(obstacleCount);
+                    std::optional<std::pair<std::size_t, double>> unverified;  // obstacle, time
                     for (const Piece &piece : pieces)
                     {
                         if (obstacleReported[p][piece.obstacle])
@@ -429,7 +498,12 @@ namespace twinmcs
                                    solid.collides(*piece.geometry,
                                                   planarTransform(piece.position + shift, piece.angle));
                         };
-                        const auto finding = firstContact(t0, t1, rate[p] + motion.maxSpeed(), touches);
+                        const auto finding = firstContact(t0, t1, rate[p] + motion.maxSpeed(), touches, budget);
+                        if (finding && finding->contact == Contact::Unverified)
+                        {
+                            unverified.emplace(piece.obstacle, finding->time);
+                            break;
+                        }
                         auto &best = first[piece.obstacle];
                         if (finding && (!best || finding->time < best->time))
                             best = finding;
@@ -441,6 +515,13 @@ namespace twinmcs
                                    contactText(track.name, "obstacles[" + std::to_string(o) + "]", *first[o]));
                             obstacleReported[p][o] = true;
                         }
+                    if (unverified)
+                    {
+                        report(unverified->second, track.name,
+                               unverifiedText(track.name, "against obstacles[" + std::to_string(unverified->first) + "]",
+                                              unverified->second, budgetSize));
+                        return;
+                    }
 
                     for (std::size_t q = p + 1; q < n; ++q)
                     {
@@ -449,8 +530,15 @@ namespace twinmcs
                         const auto touches = [&](double t, double grow) {
                             return solidAt(track, t, grow).collides(solidAt(tracks[q], t, 0.0));
                         };
-                        if (const auto finding = firstContact(t0, t1, rate[p] + rate[q], touches))
+                        if (const auto finding = firstContact(t0, t1, rate[p] + rate[q], touches, budget))
                         {
+                            if (finding->contact == Contact::Unverified)
+                            {
+                                report(finding->time, track.name,
+                                       unverifiedText(track.name, "against " + tracks[q].name, finding->time,
+                                                      budgetSize));
+                                return;
+                            }
                             report(finding->time, track.name, contactText(track.name, tracks[q].name, *finding));
                             pairReported[p][q] = true;
                         }
@@ -465,8 +553,11 @@ namespace twinmcs
         std::vector<Piece> pieces;
     };
 
-    PlanValidator::PlanValidator(const Scenario &scenario) : scenario_(scenario)
+    PlanValidator::PlanValidator(const Scenario &scenario, std::size_t workBudget)
+      : scenario_(scenario), workBudget_(workBudget)
     {
+        if (workBudget_ == 0)
+            throw ModelError("workBudget", "must be at least 1 interval test, got 0");
         auto geometry = std::make_unique<ObstacleGeometry>();
         const auto &obstacles = scenario_.obstacles();
         for (std::size_t k = 0; k < obstacles.size(); ++k)
@@ -580,11 +671,13 @@ namespace twinmcs
             if ((startI - start.i).norm() > kStartTolerance || (startJ - start.j).norm() > kStartTolerance)
                 report(0.0, name, name + " does not begin at its start: robots at " + point(startI) + " and " +
                                       point(startJ) + " instead of " + point(start.i) + " and " + point(start.j));
+            bool separationKept = true;
             for (std::size_t k = 0; k < w.size(); ++k)
             {
                 const double separation = track.trajectory.poseAtWaypoint(k).separation;
                 if (std::abs(separation - stick.length()) > stick.tolerance() + kRoundingSlack)
                 {
+                    separationKept = false;
                     report(w[k][0], name, name + " has its centres " + num(separation) + " px apart at waypoint " +
                                               std::to_string(k) + " (t=" + num(w[k][0]) + "), not within " +
                                               num(stick.tolerance()) + " px of stick.length " +
@@ -601,15 +694,18 @@ namespace twinmcs
                                                   " px from their goals, more than goal_tolerance " +
                                                   num(scenario_.goalTolerance()) + ", but the status is exact");
             }
-            tracks.push_back(std::move(track));
+            if (separationKept)
+                tracks.push_back(std::move(track));
         }
         if (carriesPaths)
             for (const PairSpec &spec : scenario_.pairs())
                 if (seen.count(spec.name()) == 0)
                     report(0.0, spec.name(), spec.name() + " is missing from the plan");
 
-        checkSpeeds(tracks, robot.maxSpeed(), report);
-        checkContacts(scenario_, obstacles_->pieces, tracks, report);
+        WorkBudget budget(workBudget_);
+        checkSpeeds(tracks, robot.maxSpeed(), report, budget, workBudget_);
+        if (!budget.exhausted())
+            checkContacts(scenario_, obstacles_->pieces, tracks, report, budget, workBudget_);
 
         std::stable_sort(found.begin(), found.end(),
                          [](const Violation &a, const Violation &b) { return a.time < b.time; });

@@ -3,6 +3,7 @@
 #include <boost/test/unit_test.hpp>
 
 #include <twinmcs/io/PlanJson.h>
+#include <twinmcs/model/ModelError.h>
 #include <twinmcs/validity/PlanValidator.h>
 
 #include <cmath>
@@ -258,6 +259,53 @@ BOOST_AUTO_TEST_CASE(bad_separation_is_caught)
                           {at(0.0, {100.0, 150.0}), at(5.0, {180.0, 150.0}, 0.0, 20.4), at(10.0, {260.0, 150.0})}};
     const auto fine = check(worldFor({within}), planOf({within}));
     BOOST_CHECK_MESSAGE(fine.empty(), describe(fine));
+}
+
+BOOST_AUTO_TEST_CASE(a_pair_with_bad_separation_is_left_out_of_the_motion_checks, *boost::unit_test::timeout(60))
+{
+    // Found by fuzz_plan_reader: robot j 1e9 px away for one waypoint. The motion checks' bound grows with
+    // the centre distance, so checking this pair's motion took minutes; the pair is reported for its
+    // centre distance and not simulated (it would also be faster than the limit and leave the world).
+    PlanPair far = crossing();
+    far.waypoints.insert(far.waypoints.begin() + 1, Waypoint{5.0, 190.0, 150.0, 1e9, 150.0});
+    const auto violations = check(worldFor({crossing()}), planOf({far}, PlanStatus::Approximate));
+    BOOST_REQUIRE_MESSAGE(violations.size() == 1, describe(violations));
+    BOOST_TEST(violations[0].what.find("px apart at waypoint 1") != std::string::npos);
+}
+
+BOOST_AUTO_TEST_CASE(a_long_graze_is_stopped_by_the_work_budget, *boost::unit_test::timeout(60))
+{
+    // Found by fuzz_plan_reader: a pair sliding 200 px along the bottom of the world with 1.5e-5 px of
+    // clearance needs about 200 / 3e-5 (millions of) interval splits to certify. With a budget of 20,000 the
+    // validator stops and says so; the plan is not accepted.
+    const PlanPair graze{"pair1", {at(0.0, {100.0, 5.0 + 1.5e-5}), at(10.0, {300.0, 5.0 + 1.5e-5})}};
+    const Scenario world = worldFor({graze});
+    const auto stopped = PlanValidator(world, 20000).validate(planOf({graze}));
+    BOOST_REQUIRE_MESSAGE(stopped.size() == 1, describe(stopped));
+    BOOST_TEST(stopped[0].pair == "pair1");
+    BOOST_TEST(stopped[0].what.find("against the world bounds was stopped") != std::string::npos, stopped[0].what);
+    BOOST_TEST(stopped[0].what.find("work budget of 20000 interval splits is spent") != std::string::npos);
+    BOOST_TEST(stopped[0].time >= 0.0);
+    BOOST_TEST(stopped[0].time < 10.0);
+
+    // The same motion well inside the world, and a plan with turns and obstacles, need far fewer tests.
+    const PlanPair clear = crossing();
+    const auto fine = PlanValidator(worldFor({clear}), 20000).validate(planOf({clear}));
+    BOOST_CHECK_MESSAGE(fine.empty(), describe(fine));
+
+    // A grazing contact below the resolution (no budget limit in sight) is still reported as too close.
+    const PlanPair touching{"pair1", {at(0.0, {100.0, 5.0 + 1e-7}), at(10.0, {300.0, 5.0 + 1e-7})}};
+    const auto close = PlanValidator(worldFor({touching}), 20000).validate(planOf({touching}));
+    BOOST_CHECK_MESSAGE(matching(close, "world bounds").size() == 1, describe(close));
+    BOOST_CHECK_MESSAGE(matching(close, "work budget").empty(), describe(close));
+}
+
+BOOST_AUTO_TEST_CASE(a_zero_work_budget_is_refused)
+{
+    const Scenario world = worldFor({crossing()});
+    BOOST_CHECK_EXCEPTION(PlanValidator(world, 0), ModelError, [](const ModelError &e) {
+        return e.field() == "workBudget" && std::string(e.what()).find("got 0") != std::string::npos;
+    });
 }
 
 BOOST_AUTO_TEST_CASE(bad_times_are_caught)

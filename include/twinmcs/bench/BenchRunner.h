@@ -31,7 +31,11 @@ namespace twinmcs
          * (finite, >= 0); 0 (default): 2 * the run's time limit + 30 s.
          */
         double killAfter{0.0};
-        /** The address-space limit (RLIMIT_AS) of each child, MB (finite, >= 0); 0 (default): none. */
+        /**
+         * The address-space limit (RLIMIT_AS) of each child, MB (finite, >= 0); 0 (default): none. In a build
+         * with AddressSanitizer, whose children cannot start under an address-space limit, it is their resident
+         * memory limit instead (`hard_rss_limit_mb` appended to ASAN_OPTIONS).
+         */
         double memoryLimitMb{0.0};
         /** Where the progress bar is drawn (usually std::cerr); null (default): nowhere. */
         std::ostream *progress{nullptr};

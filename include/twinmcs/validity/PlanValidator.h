@@ -4,6 +4,7 @@
 #include <twinmcs/model/Plan.h>
 #include <twinmcs/model/Scenario.h>
 
+#include <cstddef>
 #include <memory>
 #include <string>
 #include <vector>
@@ -53,9 +54,19 @@ namespace twinmcs
      *
      * Pairs are simulated together on the union of their waypoint times, up to the last time of any pair;
      * a pair that has arrived stays at its last waypoint and is still an obstacle to the others. Nothing is
-     * checked after the last waypoint time of the plan. A pair whose waypoints are malformed, or whose name is
-     * unknown or repeated, is reported and left out of the motion checks. Each kind of violation is reported
-     * once per pair (and per obstacle or other pair): the earliest one found.
+     * checked after the last waypoint time of the plan. A pair whose waypoints are malformed, whose name is
+     * unknown or repeated, or whose centre distance breaks the stick tolerance is reported and left out of the
+     * motion checks (the speed and contact checks). Each kind of violation is reported once per pair (and per
+     * obstacle or other pair): the earliest one found.
+     *
+     * The work is bounded: every split of an interval by the speed and contact bisections takes one unit of
+     * a budget (`workBudget`, by default kDefaultWorkBudget); the first test of each waypoint interval
+     * against each obstacle piece, the bounds or another pair is free, so that budget does not depend on the
+     * size of the plan or the scenario. A plan that stays within a hair of an obstacle or the bounds over a
+     * long stretch needs about (stretch length / clearance) splits; when the budget is spent the validator
+     * stops, reports one violation "checking ... was stopped at t=...: the work budget of N interval splits
+     * is spent ..." for the pair being checked, and certifies nothing after that point. Such a plan is
+     * therefore never accepted, only left unproven.
      *
      * validate() is const and thread-safe.
      */
@@ -63,11 +74,19 @@ namespace twinmcs
     {
     public:
         /**
-         * Builds the FCL geometry of the scenario's obstacles (non-convex polygons are split into convex
-         * pieces).
-         * @throws ModelError if a polygon obstacle cannot be decomposed.
+         * The default work budget of one validate() call, interval splits (one split: up to two more tests, each
+         * up to three FCL collide() calls or one speed evaluation). Plans from the planners need a few hundred
+         * to some tens of thousands (58,000 for a Twin-MCS plan through narrow-gap); ten million take a few
+         * seconds in a Release build.
          */
-        explicit PlanValidator(const Scenario &scenario);
+        static constexpr std::size_t kDefaultWorkBudget = 10000000;
+
+        /**
+         * Builds the FCL geometry of the scenario's obstacles (non-convex polygons are split into convex
+         * pieces). `workBudget` bounds the interval splits of each validate() call (see the class comment).
+         * @throws ModelError if a polygon obstacle cannot be decomposed, or if workBudget is 0.
+         */
+        explicit PlanValidator(const Scenario &scenario, std::size_t workBudget = kDefaultWorkBudget);
         ~PlanValidator();
         PlanValidator(const PlanValidator &) = delete;
         PlanValidator &operator=(const PlanValidator &) = delete;
@@ -87,6 +106,7 @@ namespace twinmcs
     private:
         struct ObstacleGeometry;
         Scenario scenario_;
+        std::size_t workBudget_;
         std::unique_ptr<const ObstacleGeometry> obstacles_;
     };
 }  // namespace twinmcs
