@@ -6,7 +6,8 @@
 # overrides), then runs fuzz_scenario_loader and fuzz_plan_reader one after the other, each in one process for
 # RUNS_PER_TARGET executions (default 20000; -1: no limit, e.g. with -max_total_time=600), on a copy of the
 # seed corpus in a temporary directory (FUZZ_TARGETS="fuzz_plan_reader" runs one). Further arguments go to
-# libFuzzer as they are.
+# libFuzzer as they are, after the defaults, so they override them: the random seed is 1 unless -seed=N is
+# given (-seed=0: a new one each run), so that the short pass in scripts/test.sh is the same every time.
 # Exits non-zero on any finding (crash, contract broken, sanitizer report, leak, timeout of more than 5 s on
 # one input, out of memory); the input is left in fuzz-findings/<target>/ (FUZZ_FINDINGS_DIR overrides).
 # Replay one from the repository root with: build-fuzz/fuzz/<target> FILE
@@ -57,7 +58,7 @@ for target in "${targets[@]}"; do
   log="$work/$target.log"
   if UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" "$build/fuzz/$target" -runs="$runs" \
       -max_len="${maxLen[$target]}" -timeout=5 -rss_limit_mb=2048 -dict="$root/fuzz/${dict[$target]}" \
-      -artifact_prefix="$findings/$target/" -print_final_stats=1 "$@" "$work/$target" >"$log" 2>&1; then
+      -artifact_prefix="$findings/$target/" -print_final_stats=1 -seed=1 "$@" "$work/$target" >"$log" 2>&1; then
     grep -E '^stat::(number_of_executed_units|average_exec_per_sec|peak_rss_mb)' "$log" | sed 's/^/  /'
   else
     tail -n 60 "$log"

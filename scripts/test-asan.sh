@@ -24,9 +24,8 @@ export LSAN_OPTIONS="suppressions=$root/cmake/lsan.supp:print_suppressions=0"
 # The install test builds a small consumer against the installed (sanitized) library: it has to be linked
 # with the sanitizer runtimes too.
 export CXXFLAGS="$sanitizers" LDFLAGS="$sanitizers"
-# Left out: the tests that run `twinmcs bench` children, which run under an address-space limit
-# (--memory-limit, 4096 MB) that a sanitized executable cannot start under (ASan reserves terabytes of
-# virtual memory for its shadow); they run in the normal suite.
+# Every test runs. `twinmcs bench` children cannot start under its address-space limit (ASan reserves
+# terabytes of virtual memory for its shadow), so a sanitized bench gives them ASan's hard_rss_limit_mb instead.
 cd "$build"
-ctest --output-on-failure -j"${TWINMCS_TEST_JOBS:-$(nproc)}" -E '^(test_bench_runner|test_cli_bench_command)$'
+ctest --output-on-failure -j"${TWINMCS_TEST_JOBS:-$(nproc)}"
 echo "test-asan: build ${TWINMCS_BUILD_JOBS:-$(nproc)} jobs $((built - start)) s, ctest $((SECONDS - built)) s"

@@ -80,17 +80,10 @@ namespace twinmcs
                 if (pair.waypoints.empty())
                     throw PlanError(source, path + ".waypoints", "must hold at least one waypoint");
                 for (std::size_t k = 0; k < pair.waypoints.size(); ++k)
-                {
                     for (std::size_t c = 0; c < pair.waypoints[k].size(); ++c)
                         if (!std::isfinite(pair.waypoints[k][c]))
                             throw PlanError(source, index(index(path + ".waypoints", k), c),
                                             "must be a finite number, got " + numberText(pair.waypoints[k][c]));
-                    if (std::abs(pair.waypoints[k][0]) > kMaxPlanTime)
-                        throw PlanError(source, index(index(path + ".waypoints", k), 0),
-                                        "a waypoint time must lie within +-" + numberText(kMaxPlanTime) +
-                                            " s (longer plans are refused: checking them would take too long), "
-                                            "got " + numberText(pair.waypoints[k][0]));
-                }
                 const auto metrics = plan.metrics.find(pair.name);
                 if (metrics == plan.metrics.end())
                     throw PlanError(source, join("metrics", pair.name),

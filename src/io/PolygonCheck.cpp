@@ -2,8 +2,11 @@
 #include "PolygonCheck.h"
 
 // Boost 1.74's rescale policy trips GCC 12's -Wmaybe-uninitialized (a false positive in
-// get_rescale_policy.hpp); keep the warning off for these headers only.
+// get_rescale_policy.hpp); keep the warning off for these headers only. Clang (the fuzz build) has no such
+// warning: the first two lines keep each compiler quiet about the other's warning names.
 #pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wpragmas"
+#pragma GCC diagnostic ignored "-Wunknown-warning-option"
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <boost/geometry/algorithms/area.hpp>
 #include <boost/geometry/algorithms/is_simple.hpp>

@@ -39,6 +39,24 @@ namespace twinmcs
                     dynamic};
         }
 
+        /**
+         * OMPL 1.5.2's Lazy PRM (and Lazy PRM*) frees the states of its roadmap in clear() but not in its
+         * destructor, so every state it sampled leaks when the planner is destroyed uncleared (LeakSanitizer
+         * shows it). This subclass clears on destruction; it is the same planner otherwise.
+         */
+        template <typename LazyPlannerT>
+        class ClearedOnDestruction final : public LazyPlannerT
+        {
+        public:
+            using LazyPlannerT::LazyPlannerT;
+            ClearedOnDestruction(const ClearedOnDestruction &) = delete;
+            ClearedOnDestruction &operator=(const ClearedOnDestruction &) = delete;
+            ~ClearedOnDestruction() override
+            {
+                LazyPlannerT::clear();
+            }
+        };
+
         // A step-wise planner: never simplified (that would destroy the steps the paper counts), dynamic.
         template <typename PlannerT>
         PlannerInfo stepwise(std::string name, std::string description)
@@ -60,8 +78,8 @@ namespace twinmcs
             registry.add(ompl<og::InformedRRTstar>("informedrrtstar", "OMPL Informed RRT* (Gammell et al. 2014), rejection-sampled informed set", true));
             registry.add(ompl<og::PRM>("prm", "OMPL PRM: probabilistic roadmap (Kavraki et al. 1996)", false));
             registry.add(ompl<og::PRMstar>("prmstar", "OMPL PRM*: asymptotically optimal PRM (Karaman & Frazzoli 2011)", true));
-            registry.add(ompl<og::LazyPRM>("lazyprm", "OMPL Lazy PRM: roadmap with lazy collision checking (Bohlin & Kavraki 2000)", false));
-            registry.add(ompl<og::LazyPRMstar>("lazyprmstar", "OMPL Lazy PRM*", true));
+            registry.add(ompl<ClearedOnDestruction<og::LazyPRM>>("lazyprm", "OMPL Lazy PRM: roadmap with lazy collision checking (Bohlin & Kavraki 2000)", false));
+            registry.add(ompl<ClearedOnDestruction<og::LazyPRMstar>>("lazyprmstar", "OMPL Lazy PRM*", true));
             registry.add(ompl<og::BITstar>("bitstar", "OMPL BIT*: batch informed trees (Gammell et al. 2015), rejection-sampled informed set", true));
             registry.add(ompl<og::KPIECE1>("kpiece", "OMPL KPIECE: projection-based exploration (Sucan & Kavraki 2009)", false));
             registry.add(ompl<og::BKPIECE1>("bkpiece", "OMPL bidirectional KPIECE", false));

@@ -291,7 +291,7 @@ namespace twinmcs
         std::optional<Finding> firstContact(double t0, double t1, double rate, const Touches &touches,
                                             WorkBudget &budget)
         {
-            const double tm = 0.5 * (t0 + t1);
+            const double tm = t0 + 0.5 * (t1 - t0);
             const double delta = 0.5 * (t1 - t0) * rate;
             if (!touches(tm, delta + kContactPadding))
                 return std::nullopt;
@@ -354,7 +354,7 @@ namespace twinmcs
             const double limit = maxSpeed * (1.0 + kSpeedSlack);
             const double change =
                 std::abs(rates.turnRate) * (rates.centerVelocity.norm() + 0.5 * std::abs(rates.stretchRate));
-            const double tm = 0.5 * (t0 + t1);
+            const double tm = t0 + 0.5 * (t1 - t0);
             const SpeedFinding here = robotSpeedAt(trajectory, rates, tm);
             const double bound = 0.5 * (t1 - t0) * change;
             if (here.speed + bound <= limit)
@@ -448,7 +448,7 @@ namespace twinmcs
             std::vector<double> rate(n);
             for (std::size_t g = 0; g + 1 < grid.size(); ++g)
             {
-                const double t0 = grid[g], t1 = grid[g + 1], mid = 0.5 * (t0 + t1);
+                const double t0 = grid[g], t1 = grid[g + 1], mid = t0 + 0.5 * (t1 - t0);
                 for (std::size_t p = 0; p < n; ++p)
                 {
                     const PairTrajectory &trajectory = tracks[p].trajectory;

@@ -6,6 +6,7 @@
 
 #include <twinmcs/io/PlanJson.h>
 #include <twinmcs/io/ScenarioLoader.h>
+#include <twinmcs/validity/PlanValidator.h>
 
 #include <algorithm>
 #include <exception>
@@ -91,20 +92,24 @@ BOOST_AUTO_TEST_CASE(huge_polygon_coordinates_refused)
     });
 }
 
-BOOST_AUTO_TEST_CASE(huge_plan_times_refused, *utf::timeout(60))
+BOOST_AUTO_TEST_CASE(huge_plan_times_are_read_and_bounded, *utf::timeout(60))
 {
-    // Found by fuzz_plan_reader: with moving obstacles, PlanValidator's work grows with a plan's duration, and
+    // Found by fuzz_plan_reader: with moving obstacles, PlanValidator's work grew with a plan's duration, and
     // a 300-byte plan that waits 1e9 s (or 1e300 s) kept `twinmcs validate` busy for minutes (or for ever).
-    const std::string file = "tests/data/fuzz-regressions/fuzz_plan_reader/refused-dynamic-wait-1e9s.json";
-    BOOST_CHECK_EXCEPTION(readPlanFile(file), PlanError, [&](const PlanError &e) {
-        return e.keyPath() == "pairs[0].waypoints[1][0]" &&
-               e.reason().find("within +-1000000 s") != std::string::npos &&
-               e.reason().find("got 1000000000") != std::string::npos;
-    });
-    // The writer refuses the same, so that `twinmcs plan` never writes a plan it cannot read.
-    Plan plan = readPlanFile("tests/data/fuzz-regressions/fuzz_plan_reader/accepted-dynamic-wait-1e4s.json");
-    plan.pairs[0].waypoints[1][0] = 2.0 * kMaxPlanTime;
-    BOOST_CHECK_THROW(writePlanJson(plan), PlanError);
+    // Such a plan keeps the format, so it is read; the validator's work budget stops it and says so.
+    for (const std::string wait : {"1e9", "1e300"})
+    {
+        const Plan plan =
+            readPlanFile("tests/data/fuzz-regressions/fuzz_plan_reader/accepted-dynamic-wait-" + wait + "s.json");
+        const PlanValidator validator(loadScenario("scenarios/paper-dynamic-8.yaml"), 20000);
+        const std::vector<Violation> violations = validator.validate(plan);
+        BOOST_TEST_CONTEXT(wait)
+        {
+            BOOST_TEST(std::count_if(violations.begin(), violations.end(), [](const Violation &v) {
+                           return v.what.find("work budget of 20000 interval splits is spent") != std::string::npos;
+                       }) == 1);
+        }
+    }
 }
 
 BOOST_AUTO_TEST_CASE(plan_reader_regressions, *utf::timeout(120))

@@ -13,14 +13,6 @@ namespace twinmcs
     constexpr std::size_t kMaxPlanBytes = std::size_t{64} << 20;
 
     /**
-     * The largest magnitude of a waypoint time the readers and the writer accept, s (1e6 s, over 11 days).
-     * PlanValidator's work grows with a plan's duration in a world with moving obstacles (its time bisection
-     * follows every obstacle's motion), so a few bytes with a huge time would keep `twinmcs validate` busy
-     * for ever.
-     */
-    constexpr double kMaxPlanTime = 1e6;
-
-    /**
      * The plan as JSON text, in the layout of FORMATS.md section 2: keys in the order format, scenario,
      * planner, seed, status, planning_time, message (only when non-empty), pairs, metrics. Every number is
      * written with enough digits to read back bit-exactly; a metric that holds an integral value (steps,
@@ -28,9 +20,9 @@ namespace twinmcs
      *
      * The writer refuses what the reader would refuse, so that it never writes a file that cannot be read.
      * @throws PlanError (file "<plan>") if format is not "twinmcs-plan/1", a number is not finite,
-     *         a waypoint time is beyond kMaxPlanTime in magnitude, planning_time is negative, a pair has no
-     *         waypoints, a pair has no metrics entry with path_length (>= 0), steps and turns (non-negative
-     *         integers), or an exact or approximate plan has no pairs.
+     *         planning_time is negative, a pair has no waypoints, a pair has no metrics entry with
+     *         path_length (>= 0), steps and turns (non-negative integers), or an exact or approximate plan
+     *         has no pairs.
      */
     std::string writePlanJson(const Plan &plan);
 
@@ -47,10 +39,9 @@ namespace twinmcs
      * `format` is "twinmcs-plan/1"; `scenario`, `planner` and `status` are strings, `status` one of the six
      * spellings; `seed` is a non-negative integer that fits 64 bits; `planning_time` a finite number >= 0;
      * `message`, if present, a string; `pairs` an array of objects with a string `name` and a non-empty
-     * `waypoints` array whose entries are exactly 5 finite numbers, the time at most kMaxPlanTime in
-     * magnitude; exact and approximate plans have at least one pair; `metrics` is an object of objects of
-     * finite numbers, and every listed pair has an entry with `path_length`, `steps` and `turns` (steps and
-     * turns non-negative integers).
+     * `waypoints` array whose entries are exactly 5 finite numbers; exact and approximate plans have at
+     * least one pair; `metrics` is an object of objects of finite numbers, and every listed pair has an entry
+     * with `path_length`, `steps` and `turns` (steps and turns non-negative integers).
      *
      * Unknown keys (at the top level, in a pair, or extra metrics) are accepted, as the format may be
      * extended with optional keys; unknown top-level and pair keys are dropped, extra metrics kept. What

@@ -34,6 +34,9 @@ namespace twinmcs
         /** True if every pair's clearance exceeds the safety margin (at the state's time, on a space-time space). */
         bool isValid(const ompl::base::State *state) const override;
 
+        /** OMPL's clearance(state, validState, validStateAvailable) stays visible beside the overloads here. */
+        using ompl::base::StateValidityChecker::clearance;
+
         /** The smallest exact clearance (px) between any pair and the bounds, the obstacles or another pair. */
         double clearance(const ompl::base::State *state) const override;
 
