@@ -8,6 +8,14 @@ function(twinmcs_add_test name)
   target_compile_options(${name} PRIVATE -Wall -Wextra)
   target_compile_definitions(${name} PRIVATE BOOST_TEST_DYN_LINK)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} Boost::unit_test_framework)
-  add_test(NAME ${name} COMMAND ${name} ${ARG_ARGS} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  twinmcs_add_test_run(${name} ${name} ARGS ${ARG_ARGS})
+endfunction()
+
+# twinmcs_add_test_run(NAME EXECUTABLE [ARGS ...])
+# A further CTest test that runs the test executable EXECUTABLE (made by twinmcs_add_test) with ARGS, e.g.
+# some of its test cases (--run_test=...), in the same environment.
+function(twinmcs_add_test_run name executable)
+  cmake_parse_arguments(ARG "" "" "ARGS" ${ARGN})
+  add_test(NAME ${name} COMMAND ${executable} ${ARG_ARGS} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "TWINMCS_CLI=$<TARGET_FILE:twinmcs-cli>")
 endfunction()

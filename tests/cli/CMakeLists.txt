@@ -1,9 +1,14 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # End-to-end tests of the command-line tool: they run the built twinmcs executable ($TWINMCS_CLI).
 twinmcs_add_test(test_cli_plan_command SOURCES test_plan_command.cpp LIBS twinmcs Boost::filesystem)
+# One executable, two CTest tests (static; dynamic and the shared opening), so that they run side by side.
 twinmcs_add_test(test_cli_planners_on_paper_scenarios SOURCES test_planners_on_paper_scenarios.cpp
-  LIBS twinmcs Boost::filesystem)
-set_tests_properties(test_cli_planners_on_paper_scenarios PROPERTIES TIMEOUT 900)
+  LIBS twinmcs Boost::filesystem ARGS --run_test=every_planner_every_static_paper_scenario_validates)
+twinmcs_add_test_run(test_cli_planners_on_dynamic_scenarios test_cli_planners_on_paper_scenarios
+  ARGS --run_test=every_dynamic_planner_every_dynamic_scenario_validates --run_test=two_pairs_through_one_opening)
+# The longest tests start first (COST), so that the rest fill the other core around them.
+set_tests_properties(test_cli_planners_on_paper_scenarios test_cli_planners_on_dynamic_scenarios
+  PROPERTIES TIMEOUT 900 COST 100)
 twinmcs_add_test(test_cli_validate_and_render_commands SOURCES test_validate_and_render_commands.cpp
   LIBS twinmcs Boost::filesystem)
 twinmcs_add_test(test_cli_bench_command SOURCES test_bench_command.cpp LIBS twinmcs Boost::filesystem)

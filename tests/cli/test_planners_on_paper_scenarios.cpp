@@ -13,51 +13,80 @@
 
 #include <boost/filesystem.hpp>
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
 using namespace twinmcs;
 
-BOOST_AUTO_TEST_CASE(every_planner_every_paper_scenario_validates)
+namespace
 {
-    const CliRunner cli;
-    const auto dir = boost::filesystem::temp_directory_path() / "twinmcs-planner-tests";
-    boost::filesystem::create_directories(dir);
-    std::vector<std::string> staticScenarios, dynamicScenarios;
-    for (const auto &entry : boost::filesystem::directory_iterator("scenarios"))
+    // The shipped scenarios whose file names start with one of `prefixes` or equal one of `names`, sorted.
+    std::vector<std::string> scenariosNamed(const std::vector<std::string> &prefixes,
+                                            const std::vector<std::string> &names = {})
     {
-        const std::string file = entry.path().filename().string();
-        if (file.rfind("paper-static-", 0) == 0)
-            staticScenarios.push_back(entry.path().string());
-        if (file.rfind("paper-dynamic-", 0) == 0 || file == "corridor-sweep.yaml")
-            dynamicScenarios.push_back(entry.path().string());
-    }
-    BOOST_TEST_REQUIRE(staticScenarios.size() >= 4u);
-    BOOST_TEST_REQUIRE(dynamicScenarios.size() >= 5u);
-    for (const PlannerInfo &info : PlannerRegistry::builtIn().planners())
-    {
-        std::vector<std::string> scenarios = staticScenarios;
-        if (info.dynamic)
-            scenarios.insert(scenarios.end(), dynamicScenarios.begin(), dynamicScenarios.end());
-        for (const std::string &scenario : scenarios)
+        std::vector<std::string> found;
+        for (const auto &entry : boost::filesystem::directory_iterator("scenarios"))
         {
-            const std::string name = info.name + "-" + boost::filesystem::path(scenario).stem().string();
-            const std::string out = (dir / (name + ".json")).string();
-            const std::string log = (dir / (name + ".log")).string();
-            // Anytime planners get a short time limit: they use all of it. The others stop at their first path;
-            // their generous limit only matters on a loaded machine (CI runs tests in parallel).
-            const std::string limit = info.optimizing ? "2" : "60";
-            const int code = cli.run("plan " + scenario + " --planner " + info.name + " --seed 7 --time-limit " +
-                                         limit + " --out " + out,
-                                     log);
-            BOOST_TEST(code == 0, name << " exit " << code << ": " << CliRunner::slurp(log));
-            if (code != 0)
+            const std::string file = entry.path().filename().string();
+            bool wanted = std::find(names.begin(), names.end(), file) != names.end();
+            for (const std::string &prefix : prefixes)
+                wanted = wanted || file.rfind(prefix, 0) == 0;
+            if (wanted)
+                found.push_back(entry.path().string());
+        }
+        std::sort(found.begin(), found.end());
+        return found;
+    }
+
+    // Plans `scenario` with every registered planner that `use` accepts (seed 7) through `twinmcs plan`, and
+    // requires an exact plan holding every pair that `twinmcs validate` accepts.
+    void everyPlannerValidatesOn(const std::vector<std::string> &scenarios, bool dynamicOnly)
+    {
+        const CliRunner cli;
+        const auto dir = boost::filesystem::temp_directory_path() / "twinmcs-planner-tests";
+        boost::filesystem::create_directories(dir);
+        for (const PlannerInfo &info : PlannerRegistry::builtIn().planners())
+        {
+            if (dynamicOnly && !info.dynamic)
                 continue;
-            const Plan plan = readPlanFile(out);
-            BOOST_TEST(plan.pairs.size() == loadScenario(scenario).pairs().size(), name);
-            BOOST_TEST(cli.run("validate " + scenario + " " + out, log) == 0, name << ": " << CliRunner::slurp(log));
+            for (const std::string &scenario : scenarios)
+            {
+                const std::string name = info.name + "-" + boost::filesystem::path(scenario).stem().string();
+                const std::string out = (dir / (name + ".json")).string();
+                const std::string log = (dir / (name + ".log")).string();
+                // Anytime planners get a short time limit: they use all of it. The others stop at their first
+                // path; their generous limit only matters on a loaded machine (CI runs tests in parallel).
+                const std::string limit = info.optimizing ? "2" : "60";
+                const int code = cli.run("plan " + scenario + " --planner " + info.name + " --seed 7 --time-limit " +
+                                             limit + " --out " + out,
+                                         log);
+                BOOST_TEST(code == 0, name << " exit " << code << ": " << CliRunner::slurp(log));
+                if (code != 0)
+                    continue;
+                const Plan plan = readPlanFile(out);
+                BOOST_TEST(plan.pairs.size() == loadScenario(scenario).pairs().size(), name);
+                BOOST_TEST(cli.run("validate " + scenario + " " + out, log) == 0,
+                           name << ": " << CliRunner::slurp(log));
+            }
         }
     }
+}  // namespace
+
+// CTest runs these test cases as separate tests (tests/cli/CMakeLists.txt), so that they share the cores.
+
+BOOST_AUTO_TEST_CASE(every_planner_every_static_paper_scenario_validates)
+{
+    const std::vector<std::string> scenarios = scenariosNamed({"paper-static-"});
+    BOOST_TEST_REQUIRE(scenarios.size() >= 4u);
+    everyPlannerValidatesOn(scenarios, false);
+}
+
+BOOST_AUTO_TEST_CASE(every_dynamic_planner_every_dynamic_scenario_validates)
+{
+    const std::vector<std::string> scenarios = scenariosNamed({"paper-dynamic-"}, {"corridor-sweep.yaml"});
+    BOOST_TEST_REQUIRE(scenarios.size() >= 5u);
+    everyPlannerValidatesOn(scenarios, true);
 }
 
 BOOST_AUTO_TEST_CASE(two_pairs_through_one_opening)
@@ -75,8 +104,13 @@ BOOST_AUTO_TEST_CASE(two_pairs_through_one_opening)
             continue;
         const std::string out = (dir / (info.name + "-opening.json")).string();
         const std::string log = (dir / (info.name + "-opening.log")).string();
-        const int code = cli.run("plan " + scenario + " --planner " + info.name + " --seed 7 --time-limit 60 --out " + out, log);
         const bool global = info.name == "rrt" || info.name == "rrtconnect";
+        // A stuck step-wise planner wanders for hundreds of steps before it gives up (456 for twin-mcs); 150
+        // steps show the same (a valid, approximate plan) in a third of the time.
+        const std::string bound = global ? "" : " --param max_steps=150";
+        const int code = cli.run("plan " + scenario + " --planner " + info.name + bound +
+                                     " --seed 7 --time-limit 60 --out " + out,
+                                 log);
         BOOST_TEST((global ? code == 0 : (code == 0 || code == 3)), info.name << " exit " << code << ": " << CliRunner::slurp(log));
         if (code == 0 || code == 3)
             BOOST_TEST(cli.run("validate " + scenario + " " + out, log) == 0, info.name << ": " << CliRunner::slurp(log));

@@ -2,6 +2,7 @@
 twinmcs_add_test(test_validity_certified_motion_validator SOURCES test_certified_motion_validator.cpp LIBS twinmcs_planners)
 twinmcs_add_test(test_validity_plan_validator SOURCES test_plan_validator.cpp LIBS twinmcs_validity twinmcs_io)
 twinmcs_add_test(test_validity_cross_check SOURCES test_cross_check.cpp LIBS twinmcs_planners)
+set_tests_properties(test_validity_cross_check PROPERTIES COST 50)
 twinmcs_add_test(test_validity_space_time_motion SOURCES test_space_time_motion.cpp LIBS twinmcs_planners)
 find_package(Threads REQUIRED)
 twinmcs_add_test(test_validity_thread_safety SOURCES test_thread_safety.cpp LIBS twinmcs_planners twinmcs_io Threads::Threads)
