@@ -59,7 +59,7 @@ for target in "${targets[@]}"; do
   if UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" "$build/fuzz/$target" -runs="$runs" \
       -max_len="${maxLen[$target]}" -timeout=5 -rss_limit_mb=2048 -dict="$root/fuzz/${dict[$target]}" \
       -artifact_prefix="$findings/$target/" -print_final_stats=1 -seed=1 "$@" "$work/$target" >"$log" 2>&1; then
-    grep -E '^stat::(number_of_executed_units|average_exec_per_sec|peak_rss_mb)' "$log" | sed 's/^/  /'
+    grep -E '^stat::(number_of_executed_units|average_exec_per_sec|peak_rss_mb)' "$log" | sed 's/^/  /' || true
   else
     tail -n 60 "$log"
     echo "fuzz: $target FOUND A PROBLEM; the input is in $findings/$target/"

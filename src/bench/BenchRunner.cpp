@@ -32,6 +32,9 @@
 #include <time.h>
 #include <unistd.h>
 
+// The process environment (POSIX), copied for the children.
+extern char **environ;
+
 namespace twinmcs
 {
     namespace
@@ -48,6 +51,7 @@ namespace twinmcs
         constexpr int kBarWidth = 24;
         constexpr int kLineBuckets = 20;
         constexpr int kExecFailed = 127;
+        constexpr double kLargestMemoryLimitMb = 1099511627776.0;  // 2^40 MB
 
         // Whether this build runs under AddressSanitizer (GCC and clang predefine __SANITIZE_ADDRESS__; older
         // clang only answers __has_feature): its children, the same executable, are then sanitized too.
@@ -112,23 +116,25 @@ namespace twinmcs
             for (const std::string &arg : args)
                 argv.push_back(const_cast<char *>(arg.c_str()));
             argv.push_back(nullptr);
+            // Limits beyond 2^40 MB (a petabyte) are as good as none; clamping keeps the conversions defined.
+            const double limitMb = std::min(memoryLimitMb, kLargestMemoryLimitMb);
             rlimit limit{};
-            limit.rlim_cur = limit.rlim_max = static_cast<rlim_t>(memoryLimitMb * 1024.0 * 1024.0);
-            const bool addressLimit = memoryLimitMb > 0.0 && !kAddressSanitized;
+            limit.rlim_cur = limit.rlim_max = static_cast<rlim_t>(limitMb * 1024.0 * 1024.0);
+            const bool addressLimit = limitMb > 0.0 && !kAddressSanitized;
             // A sanitized child cannot start under an address-space limit (AddressSanitizer reserves terabytes
             // of address space for its shadow memory): it gets the sanitizer's own resident-memory limit.
             std::vector<std::string> environment;
+            const bool rssLimit = limitMb > 0.0 && kAddressSanitized;
             for (char **entry = environ; *entry != nullptr; ++entry)
-                if (!kAddressSanitized || std::strncmp(*entry, "ASAN_OPTIONS=", 13) != 0)
+                if (!rssLimit || std::strncmp(*entry, "ASAN_OPTIONS=", 13) != 0)
                     environment.emplace_back(*entry);
-            if (kAddressSanitized)
+            if (rssLimit)
             {
                 const char *options = std::getenv("ASAN_OPTIONS");
                 std::string asan = "ASAN_OPTIONS=";
                 if (options != nullptr && *options != '\0')
                     asan += std::string(options) + ":";
-                asan += "hard_rss_limit_mb=" +
-                        std::to_string(memoryLimitMb > 0.0 ? static_cast<long long>(std::ceil(memoryLimitMb)) : 0LL);
+                asan += "hard_rss_limit_mb=" + std::to_string(static_cast<long long>(std::ceil(limitMb)));
                 environment.push_back(asan);
             }
             std::vector<char *> envp;
@@ -139,7 +145,7 @@ namespace twinmcs
             const pid_t pid = ::fork();
             if (pid == 0)
             {
-                // The child: only async-signal-safe calls until execv.
+                // The child: only async-signal-safe calls until execve.
                 ::dup2(null, STDIN_FILENO);
                 ::dup2(log, STDOUT_FILENO);
                 ::dup2(log, STDERR_FILENO);

@@ -19,6 +19,7 @@
 #include <boost/numeric/conversion/converter_policies.hpp>
 
 #include <algorithm>
+#include <cmath>
 
 namespace twinmcs
 {
@@ -28,6 +29,9 @@ namespace twinmcs
         using Point = bg::model::d2::point_xy<double>;
         // Counter-clockwise, open (the last point does not repeat the first), as scenario files write them.
         using Polygon = bg::model::polygon<Point, false, false>;
+
+        // Outlines whose largest coordinate reaches 2^40 px (about 1.1e12) are scaled below it for the check.
+        constexpr int kLargestCheckedExponent = 40;
 
         std::optional<std::string> boostGeometryProblem(const std::vector<Vec2> &points)
         {
@@ -66,10 +70,21 @@ namespace twinmcs
     std::optional<std::string> polygonProblem(const std::vector<Vec2> &points)
     {
         // Boost.Geometry rescales the points to 64-bit integers for its robust intersection tests, and throws
-        // when a coordinate does not fit (about 1e19 px and beyond): such a polygon cannot be checked.
+        // when a coordinate does not fit (about 1e19 px and beyond). Scaling every point by the same power of
+        // two is exact and changes neither crossings nor winding, so huge outlines are scaled down first.
+        double largest = 0.0;
+        for (const Vec2 &p : points)
+            largest = std::max({largest, std::abs(p.x()), std::abs(p.y())});
+        int exponent = 0;
+        std::frexp(largest, &exponent);
+        std::vector<Vec2> scaled = points;
+        if (exponent > kLargestCheckedExponent)
+            for (Vec2 &p : scaled)
+                p = Vec2(std::ldexp(p.x(), kLargestCheckedExponent - exponent),
+                         std::ldexp(p.y(), kLargestCheckedExponent - exponent));
         try
         {
-            return boostGeometryProblem(points);
+            return boostGeometryProblem(scaled);
         }
         catch (const boost::numeric::bad_numeric_cast &e)
         {

@@ -557,7 +557,7 @@ namespace twinmcs
       : scenario_(scenario), workBudget_(workBudget)
     {
         if (workBudget_ == 0)
-            throw ModelError("workBudget", "must be at least 1 interval test, got 0");
+            throw ModelError("workBudget", "must be at least 1 interval split, got 0");
         auto geometry = std::make_unique<ObstacleGeometry>();
         const auto &obstacles = scenario_.obstacles();
         for (std::size_t k = 0; k < obstacles.size(); ++k)

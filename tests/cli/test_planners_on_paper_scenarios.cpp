@@ -73,7 +73,8 @@ namespace
     }
 }  // namespace
 
-// CTest runs these test cases as separate tests (tests/cli/CMakeLists.txt), so that they share the cores.
+// CTest runs these test cases as separate tests, each named by --run_test in tests/cli/CMakeLists.txt, so
+// that they share the cores: a new test case here must be named there too, or CTest will not run it.
 
 BOOST_AUTO_TEST_CASE(every_planner_every_static_paper_scenario_validates)
 {

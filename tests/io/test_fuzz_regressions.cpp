@@ -78,18 +78,21 @@ namespace
 
 BOOST_AUTO_TEST_CASE(scenario_loader_regressions, *utf::timeout(120))
 {
-    replay("tests/data/fuzz-regressions/fuzz_scenario_loader", fuzzScenarioInput);
+    BOOST_TEST(replay("tests/data/fuzz-regressions/fuzz_scenario_loader", fuzzScenarioInput) >= 3u);
 }
 
-BOOST_AUTO_TEST_CASE(huge_polygon_coordinates_refused)
+BOOST_AUTO_TEST_CASE(huge_polygon_coordinates_are_checked)
 {
     // Found by fuzz_scenario_loader: Boost.Geometry's self-crossing check threw
-    // boost::numeric::positive_overflow (not a ScenarioError) for a vertex coordinate of 1e19 or more.
-    const std::string file = "tests/data/fuzz-regressions/fuzz_scenario_loader/refused-polygon-coordinate-1e19.yaml";
-    BOOST_CHECK_EXCEPTION(loadScenario(file), ScenarioError, [&](const ScenarioError &e) {
-        return e.keyPath() == "obstacles[0].points" &&
-               e.reason().rfind("cannot be checked for self-crossings: its coordinates are too large", 0) == 0;
-    });
+    // boost::numeric::positive_overflow (not a ScenarioError) for a vertex coordinate of 1e19 or more. The
+    // outline is now scaled by a power of two (exact) before the check: a simple one is accepted, a crossing
+    // one refused, as at any other size.
+    const std::string dir = "tests/data/fuzz-regressions/fuzz_scenario_loader/";
+    const Scenario accepted = loadScenario(dir + "accepted-polygon-coordinate-1e19.yaml");
+    BOOST_TEST_REQUIRE(accepted.obstacles().size() == 1u);
+    BOOST_TEST(accepted.obstacles()[0].outline()[1].x() == 1e19);
+    BOOST_CHECK_EXCEPTION(loadScenario(dir + "refused-polygon-crossing-at-1e19.yaml"), ScenarioError,
+                          [](const ScenarioError &e) { return e.keyPath() == "obstacles[0].points"; });
 }
 
 BOOST_AUTO_TEST_CASE(huge_plan_times_are_read_and_bounded, *utf::timeout(60))
@@ -115,8 +118,8 @@ BOOST_AUTO_TEST_CASE(huge_plan_times_are_read_and_bounded, *utf::timeout(60))
 BOOST_AUTO_TEST_CASE(plan_reader_regressions, *utf::timeout(120))
 {
     const PlanFuzzContext context(".");
-    replay("tests/data/fuzz-regressions/fuzz_plan_reader",
-           [&](const std::string &bytes) { return fuzzPlanInput(bytes, context); });
+    BOOST_TEST(replay("tests/data/fuzz-regressions/fuzz_plan_reader",
+                      [&](const std::string &bytes) { return fuzzPlanInput(bytes, context); }) >= 6u);
 }
 
 BOOST_AUTO_TEST_CASE(plan_seed_corpus_is_read, *utf::timeout(120))
@@ -129,6 +132,16 @@ BOOST_AUTO_TEST_CASE(plan_seed_corpus_is_read, *utf::timeout(120))
         return outcome;
     });
     BOOST_TEST(count >= 4u);
+    // Those made for a shipped scenario are valid, with the default work budget.
+    for (const std::filesystem::path &file : filesIn("fuzz/corpus/plans"))
+    {
+        const Plan plan = readPlanFile(file.string());
+        const std::string scenario = "scenarios/" + plan.scenario + ".yaml";
+        if (!std::filesystem::exists(scenario))
+            continue;
+        const std::vector<Violation> violations = PlanValidator(loadScenario(scenario)).validate(plan);
+        BOOST_TEST(violations.empty(), file << ": " << (violations.empty() ? "" : violations.front().what));
+    }
 }
 
 BOOST_AUTO_TEST_CASE(scenario_seed_corpus_keeps_the_contract, *utf::timeout(120))

@@ -71,18 +71,7 @@ BOOST_AUTO_TEST_CASE(minimizes_a_shifted_sphere)
 BOOST_AUTO_TEST_CASE(same_seed_gives_the_same_result)
 {
     twinmcs::CuckooSearch cs;
-    ompl::RNG a(77);
-    ompl::RNG b(77);
-    ompl::RNG c(78);
-    const twinmcs::StepResult first = cs.minimize(twinmcs_test::sphereProblem(), a, kNever);
-    const twinmcs::StepResult second = cs.minimize(twinmcs_test::sphereProblem(), b, kNever);
-    const twinmcs::StepResult other = cs.minimize(twinmcs_test::sphereProblem(), c, kNever);
-    BOOST_TEST(first.best == second.best, boost::test_tools::per_element());
-    BOOST_TEST(first.fitness == second.fitness);
-    BOOST_TEST(first.evaluations == second.evaluations);
-    BOOST_TEST(first.iterations == second.iterations);
-    BOOST_TEST(first.interrupted == second.interrupted);
-    BOOST_TEST(first.best != other.best);
+    twinmcs_test::checkSameSeedGivesTheSameResult(cs);
 }
 
 BOOST_AUTO_TEST_CASE(counts_two_n_evaluations_per_iteration)
@@ -103,53 +92,22 @@ BOOST_AUTO_TEST_CASE(every_point_is_inside_the_box_and_the_best_is_the_minimum_s
 {
     twinmcs::CuckooSearch cs;
     cs.setStepScale(5.0);  // large steps, so that clipping is exercised
-    auto record = std::make_shared<twinmcs_test::Record>();
-    twinmcs::StepProblem problem = twinmcs_test::sphereProblem(record);
-    problem.lower = {-1.0, -1.0, 0.0, 0.0};
-    problem.upper = {1.0, 1.0, 0.25, 0.0};  // a zero-width variable too
-    problem.initial = {0.5, -3.0, 0.1, 0.0};  // outside: clipped onto the box
-    ompl::RNG rng(31);
-    const twinmcs::StepResult result = cs.minimize(problem, rng, kNever);
-    BOOST_TEST(twinmcs_test::insideBox(result.best, problem));
-    std::size_t onBoundary = 0;
-    double minimum = std::numeric_limits<double>::infinity();
-    for (std::size_t e = 0; e < record->points.size(); ++e)
-    {
-        BOOST_REQUIRE(twinmcs_test::insideBox(record->points[e], problem));
-        onBoundary += record->points[e][0] == 1.0 || record->points[e][0] == -1.0 ? 1 : 0;
-        minimum = std::min(minimum, record->values[e]);
-    }
-    BOOST_TEST(onBoundary > 0u);
-    const std::vector<double> clippedInitial{0.5, -1.0, 0.1, 0.0};
-    BOOST_TEST(record->points.front() == clippedInitial, boost::test_tools::per_element());
-    BOOST_TEST(result.fitness == minimum);
+    twinmcs_test::checkPointsStayInTheBox(cs, true);
 }
 
 BOOST_AUTO_TEST_CASE(the_termination_condition_interrupts)
 {
     twinmcs::CuckooSearch cs;
     cs.setMaxIterations(1000);
-    auto record = std::make_shared<twinmcs_test::Record>();
-    const ompl::base::PlannerTerminationCondition ptc([record] { return record->points.size() >= 160; });
-    ompl::RNG rng(8);
-    const twinmcs::StepResult result = cs.minimize(twinmcs_test::sphereProblem(record), rng, ptc);
-    BOOST_TEST(result.interrupted);
-    BOOST_TEST(result.evaluations == 160u);
+    const twinmcs::StepResult result = twinmcs_test::interruptedAfter(cs, 160);
     // 25 to start, then 50 per iteration: 160 evaluations complete 2 iterations.
     BOOST_TEST(result.iterations == 2u);
-    BOOST_TEST(result.fitness <= record->values.front());
 }
 
 BOOST_AUTO_TEST_CASE(a_fired_condition_still_returns_the_initial_point)
 {
     const twinmcs::CuckooSearch cs;
-    const ompl::base::PlannerTerminationCondition fired([] { return true; });
-    ompl::RNG rng(8);
-    const twinmcs::StepResult result = cs.minimize(twinmcs_test::sphereProblem(), rng, fired);
-    BOOST_TEST(result.interrupted);
-    BOOST_TEST(result.evaluations == 1u);
-    BOOST_TEST(result.iterations == 0u);
-    BOOST_TEST(result.best == std::vector<double>(4, 0.0), boost::test_tools::per_element());
+    twinmcs_test::checkAFiredConditionReturnsTheInitialPoint(cs);
 }
 
 BOOST_AUTO_TEST_CASE(invalid_parameters_throw_naming_the_parameter_and_value)

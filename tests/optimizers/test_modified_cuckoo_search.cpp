@@ -328,18 +328,7 @@ BOOST_AUTO_TEST_CASE(same_seed_gives_the_same_result)
 {
     ModifiedCuckooSearch mcs;
     mcs.setMaxStepSize(2.0);
-    ompl::RNG a(77);
-    ompl::RNG b(77);
-    ompl::RNG c(78);
-    const twinmcs::StepResult first = mcs.minimize(twinmcs_test::sphereProblem(), a, kNever);
-    const twinmcs::StepResult second = mcs.minimize(twinmcs_test::sphereProblem(), b, kNever);
-    const twinmcs::StepResult other = mcs.minimize(twinmcs_test::sphereProblem(), c, kNever);
-    BOOST_TEST(first.best == second.best, boost::test_tools::per_element());
-    BOOST_TEST(first.fitness == second.fitness);
-    BOOST_TEST(first.evaluations == second.evaluations);
-    BOOST_TEST(first.iterations == second.iterations);
-    BOOST_TEST(first.interrupted == second.interrupted);
-    BOOST_TEST(first.best != other.best);
+    twinmcs_test::checkSameSeedGivesTheSameResult(mcs);
 }
 
 BOOST_AUTO_TEST_CASE(counts_two_n_evaluations_per_iteration_for_every_reading)
@@ -379,44 +368,16 @@ BOOST_AUTO_TEST_CASE(every_point_is_inside_the_box_and_the_best_is_the_minimum_s
     ModifiedCuckooSearch mcs;  // alphaMax = 20 on a box 2 wide: the walks hit the box all the time
     mcs.setInitialStepFraction(1.0);
     mcs.setLocalWalkScale(ModifiedCuckooSearch::LocalWalkScale::Literal);
-    auto record = std::make_shared<twinmcs_test::Record>();
-    twinmcs::StepProblem problem = twinmcs_test::sphereProblem(record);
-    problem.lower = {-1.0, -1.0, 0.0, 0.0};
-    problem.upper = {1.0, 1.0, 0.25, 0.0};  // a zero-width variable too
-    problem.initial = {0.5, -3.0, 0.1, 0.0};  // outside: clipped onto the box
-    ompl::RNG rng(31);
-    const twinmcs::StepResult result = mcs.minimize(problem, rng, kNever);
-    BOOST_TEST(twinmcs_test::insideBox(result.best, problem));
-    double minimum = std::numeric_limits<double>::infinity();
-    for (std::size_t e = 0; e < record->points.size(); ++e)
-    {
-        BOOST_REQUIRE(twinmcs_test::insideBox(record->points[e], problem));
-        minimum = std::min(minimum, record->values[e]);
-    }
-    const std::vector<double> clippedInitial{0.5, -1.0, 0.1, 0.0};
-    BOOST_TEST(record->points.front() == clippedInitial, boost::test_tools::per_element());
-    BOOST_TEST(result.fitness == minimum);
+    twinmcs_test::checkPointsStayInTheBox(mcs, false);
 }
 
 BOOST_AUTO_TEST_CASE(the_termination_condition_interrupts)
 {
     ModifiedCuckooSearch mcs;
     mcs.setMaxIterations(1000);
-    auto record = std::make_shared<twinmcs_test::Record>();
-    const ompl::base::PlannerTerminationCondition ptc([record] { return record->points.size() >= 160; });
-    ompl::RNG rng(8);
-    const twinmcs::StepResult result = mcs.minimize(twinmcs_test::sphereProblem(record), rng, ptc);
-    BOOST_TEST(result.interrupted);
-    BOOST_TEST(result.evaluations == 160u);
+    const twinmcs::StepResult result = twinmcs_test::interruptedAfter(mcs, 160);
     BOOST_TEST(result.iterations == 2u);
-    BOOST_TEST(result.fitness <= record->values.front());
-
-    const ompl::base::PlannerTerminationCondition fired([] { return true; });
-    const twinmcs::StepResult immediate = mcs.minimize(twinmcs_test::sphereProblem(), rng, fired);
-    BOOST_TEST(immediate.interrupted);
-    BOOST_TEST(immediate.evaluations == 1u);
-    BOOST_TEST(immediate.iterations == 0u);
-    BOOST_TEST(immediate.best == std::vector<double>(4, 0.0), boost::test_tools::per_element());
+    twinmcs_test::checkAFiredConditionReturnsTheInitialPoint(mcs);
 }
 
 BOOST_AUTO_TEST_CASE(invalid_parameters_throw_naming_the_parameter_and_value)

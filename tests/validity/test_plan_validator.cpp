@@ -288,7 +288,7 @@ BOOST_AUTO_TEST_CASE(a_long_graze_is_stopped_by_the_work_budget, *boost::unit_te
     BOOST_TEST(stopped[0].time >= 0.0);
     BOOST_TEST(stopped[0].time < 10.0);
 
-    // The same motion well inside the world, and a plan with turns and obstacles, need far fewer tests.
+    // The same motion well inside the world needs far fewer splits.
     const PlanPair clear = crossing();
     const auto fine = PlanValidator(worldFor({clear}), 20000).validate(planOf({clear}));
     BOOST_CHECK_MESSAGE(fine.empty(), describe(fine));

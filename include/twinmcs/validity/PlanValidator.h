@@ -64,9 +64,9 @@ namespace twinmcs
      * against each obstacle piece, the bounds or another pair is free, so that budget does not depend on the
      * size of the plan or the scenario. A plan that stays within a hair of an obstacle or the bounds over a
      * long stretch needs about (stretch length / clearance) splits; when the budget is spent the validator
-     * stops, reports one violation "checking ... was stopped at t=...: the work budget of N interval splits
-     * is spent ..." for the pair being checked, and certifies nothing after that point. Such a plan is
-     * therefore never accepted, only left unproven.
+     * reports one violation "checking ... was stopped at t=...: the work budget of N interval splits is
+     * spent ..." for the pair being checked and stops all checks, so the violations reported before it are
+     * not a complete list. Such a plan is never accepted, only left unproven (`twinmcs validate` exits 1).
      *
      * validate() is const and thread-safe.
      */
