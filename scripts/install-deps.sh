@@ -11,7 +11,7 @@ packages=(
   libfcl-dev libccd-dev libeigen3-dev
   libyaml-cpp-dev nlohmann-json3-dev libcairo2-dev
   libbenchmark-dev
-  clang libclang-rt-dev             # clang++ 14 with libFuzzer and its sanitizer runtimes (scripts/fuzz.sh)
+  clang libclang-rt-dev             # clang++ 14, libFuzzer, sanitizer runtimes (scripts/test-asan.sh, fuzz.sh)
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -293,8 +293,10 @@ namespace twinmcs
                              [&](const PaperMethod &m) { return planner == m.planner; }))
                 rows.emplace_back(planner + " (not in the paper)", planner);
 
-        for (const auto &[label, planner] : rows)
+        for (const auto &row : rows)
         {
+            const std::string &label = row.first;
+            const std::string &planner = row.second;  // a reference, not a binding: lambdas capture it in C++17
             const auto method = std::find_if(kPaperMethods.begin(), kPaperMethods.end(),
                                              [&](const PaperMethod &m) { return planner == m.planner; });
             out << "| " << label;

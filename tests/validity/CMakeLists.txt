@@ -1,8 +1,12 @@
 # SPDX-License-Identifier: BSD-3-Clause
 twinmcs_add_test(test_validity_certified_motion_validator SOURCES test_certified_motion_validator.cpp LIBS twinmcs_planners)
 twinmcs_add_test(test_validity_plan_validator SOURCES test_plan_validator.cpp LIBS twinmcs_validity twinmcs_io)
-twinmcs_add_test(test_validity_cross_check SOURCES test_cross_check.cpp LIBS twinmcs_planners)
-set_tests_properties(test_validity_cross_check PROPERTIES COST 50)
+# One executable, two CTest tests that run side by side: the two-pair motions apart, everything else here.
+twinmcs_add_test(test_validity_cross_check SOURCES test_cross_check.cpp LIBS twinmcs_planners
+  ARGS --run_test=!certified_and_plan_validators_agree_on_random_motions_of_two_pairs)
+twinmcs_add_test_run(test_validity_cross_check_two_pairs test_validity_cross_check
+  ARGS --run_test=certified_and_plan_validators_agree_on_random_motions_of_two_pairs)
+set_tests_properties(test_validity_cross_check test_validity_cross_check_two_pairs PROPERTIES COST 50)
 twinmcs_add_test(test_validity_space_time_motion SOURCES test_space_time_motion.cpp LIBS twinmcs_planners)
 find_package(Threads REQUIRED)
 twinmcs_add_test(test_validity_thread_safety SOURCES test_thread_safety.cpp LIBS twinmcs_planners twinmcs_io Threads::Threads)

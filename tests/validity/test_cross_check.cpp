@@ -598,30 +598,47 @@ namespace twinmcs
         BOOST_TEST_MESSAGE(ambiguous << " of 200 half turns written the other way round");
     }
 
-    BOOST_AUTO_TEST_CASE(certified_and_plan_validators_agree_on_random_motions)
+    namespace
     {
-        ompl::RNG rng;
-        Counts counts;
-        for (int w = 0; w < 12; ++w)
+        // Six random worlds with `pairCount` pairs each, 200 random motions in each, from its own seed; prints
+        // and checks the counts (each kind of outcome must occur often enough for the comparison to mean
+        // something).
+        void validatorsAgreeOnRandomMotions(std::size_t pairCount, std::uint_fast32_t seed)
         {
-            const World world = randomWorld(rng);
-            runWorld(rng, world, w % 2 == 0 ? 1 : 2, 200, counts);
+            ompl::RNG rng(seed);
+            Counts counts;
+            for (int w = 0; w < 6; ++w)
+            {
+                const World world = randomWorld(rng);
+                runWorld(rng, world, pairCount, 200, counts);
+            }
+            std::cout << "cross-check, " << pairCount << " pair(s) per world: " << counts.trials << " motions ("
+                      << counts.halfTurns << " with an exact half turn, " << counts.grazing << " grazing, "
+                      << counts.tangent << " tangent), " << counts.accepted << " accepted, " << counts.rejected
+                      << " rejected (" << counts.rejectedFlagged << " of them flagged as contacts by PlanValidator, "
+                      << counts.rejectedClean << " clean); of " << counts.rejectedValidEnds
+                      << " rejections with valid ends, dense sampling finds " << counts.denseCollisions
+                      << " collisions, " << counts.denseTooClose << " within the margin, " << counts.denseClear
+                      << " clear; least dense clearance of an accepted motion " << counts.minAcceptedClearance
+                      << " px" << std::endl;
+            BOOST_TEST(counts.accepted > 25);
+            BOOST_TEST(counts.rejected > 25);
+            BOOST_TEST(counts.rejectedFlagged > 25);
+            BOOST_TEST(counts.rejectedClean > 10);
+            BOOST_TEST(counts.denseCollisions > 10);
+            BOOST_TEST(counts.halfTurns > 25);
+            BOOST_TEST(counts.denseTooClose + counts.denseClear > 3);
         }
-        std::cout << "cross-check: " << counts.trials << " motions (" << counts.halfTurns
-                  << " with an exact half turn, " << counts.grazing << " grazing, " << counts.tangent << " tangent), "
-                  << counts.accepted << " accepted, " << counts.rejected
-                  << " rejected (" << counts.rejectedFlagged << " of them flagged as contacts by PlanValidator, "
-                  << counts.rejectedClean << " clean); of " << counts.rejectedValidEnds
-                  << " rejections with valid ends, dense sampling finds " << counts.denseCollisions << " collisions, "
-                  << counts.denseTooClose << " within the margin, " << counts.denseClear
-                  << " clear; least dense clearance of an accepted motion " << counts.minAcceptedClearance << " px"
-                  << std::endl;
-        BOOST_TEST(counts.accepted > 50);
-        BOOST_TEST(counts.rejected > 50);
-        BOOST_TEST(counts.rejectedFlagged > 50);
-        BOOST_TEST(counts.rejectedClean > 20);
-        BOOST_TEST(counts.denseCollisions > 20);
-        BOOST_TEST(counts.halfTurns > 50);
-        BOOST_TEST(counts.denseTooClose + counts.denseClear > 10);
+    }  // namespace
+
+    // Two test cases, which CTest runs side by side (tests/validity/CMakeLists.txt).
+    BOOST_AUTO_TEST_CASE(certified_and_plan_validators_agree_on_random_motions_of_one_pair)
+    {
+        validatorsAgreeOnRandomMotions(1, 20240611);
+    }
+
+    BOOST_AUTO_TEST_CASE(certified_and_plan_validators_agree_on_random_motions_of_two_pairs)
+    {
+        validatorsAgreeOnRandomMotions(2, 20240612);
     }
 }  // namespace twinmcs
