@@ -5,6 +5,7 @@
 #include <twinmcs/model/Vec2.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <sstream>
 #include <string>
 
@@ -20,7 +21,8 @@ namespace twinmcs
         std::ostringstream shorter;
         shorter.precision(15);
         shorter << value;
-        return std::stod(shorter.str()) == value ? shorter.str() : text;
+        // strtod, not stod: stod throws std::out_of_range for subnormal numbers such as 1e-320.
+        return std::strtod(shorter.str().c_str(), nullptr) == value ? shorter.str() : text;
     }
 
     /** @throws ModelError(field, "must be finite, got X") unless value is finite. */
