@@ -2,6 +2,8 @@
 #include <twinmcs/io/AtomicFile.h>
 #include <twinmcs/io/PlanJson.h>
 
+#include "MessageText.h"
+
 #include <nlohmann/json.hpp>
 
 #include <cerrno>
@@ -25,9 +27,14 @@ namespace twinmcs
         // Integral metrics below this magnitude are written as JSON integers; they read back exactly.
         constexpr double kExactIntegerLimit = 9007199254740992.0;  // 2^53
 
+        // Longest user text (a key, a name, a string value) quoted in a message.
+        constexpr std::size_t kMaxQuoted = 60;
+
+        // A key path: `key` is user text (a pair's name, a metric's), shown as messageText() shows it.
         std::string join(const std::string &path, const std::string &key)
         {
-            return path.empty() ? key : path + "." + key;
+            const std::string shown = messageText(key, kMaxQuoted);
+            return path.empty() ? shown : path + "." + shown;
         }
 
         std::string index(const std::string &path, std::size_t k)
@@ -66,7 +73,8 @@ namespace twinmcs
         {
             if (plan.format != kFormat)
                 throw PlanError(source, "format",
-                                "must be \"" + std::string(kFormat) + "\", got \"" + plan.format + "\"");
+                                "must be \"" + std::string(kFormat) + "\", got \"" +
+                                    messageText(plan.format, kMaxQuoted) + "\"");
             if (!std::isfinite(plan.planningTime) || plan.planningTime < 0.0)
                 throw PlanError(source, "planning_time", "must be a finite number >= 0, got " +
                                                              numberText(plan.planningTime));
@@ -204,7 +212,8 @@ namespace twinmcs
                 Plan plan;
                 plan.format = string(member(root, "", "format"), "format");
                 if (plan.format != kFormat)
-                    fail("format", "must be \"" + std::string(kFormat) + "\", got \"" + plan.format + "\"");
+                    fail("format", "must be \"" + std::string(kFormat) + "\", got \"" +
+                                    messageText(plan.format, kMaxQuoted) + "\"");
                 plan.scenario = string(member(root, "", "scenario"), "scenario");
                 plan.planner = string(member(root, "", "planner"), "planner");
                 plan.seed = unsignedInteger(member(root, "", "seed"), "seed");
@@ -212,7 +221,7 @@ namespace twinmcs
                 const auto parsed = planStatusFromString(status);
                 if (!parsed)
                     fail("status", "must be one of exact, approximate, invalid_start, invalid_goal, timeout, "
-                                   "error; got \"" + status + "\"");
+                                   "error; got \"" + messageText(status, kMaxQuoted) + "\"");
                 plan.status = *parsed;
                 plan.planningTime = finiteNumber(member(root, "", "planning_time"), "planning_time");
                 if (plan.planningTime < 0.0)
@@ -254,7 +263,8 @@ namespace twinmcs
                         break;
                     case Json::parse_event_t::key:
                         if (!keys.back().insert(parsed.get<std::string>()).second)
-                            throw PlanError(source, "", "duplicate key \"" + parsed.get<std::string>() + "\"");
+                            throw PlanError(source, "", "duplicate key \"" +
+                                                             messageText(parsed.get<std::string>(), kMaxQuoted) + "\"");
                         break;
                     default:
                         break;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include <twinmcs/io/ScenarioLoader.h>
 
+#include "MessageText.h"
 #include "PolygonCheck.h"
 #include "YamlDocument.h"
 
@@ -28,7 +29,7 @@ namespace twinmcs
 
         std::string truncated(const std::string &text)
         {
-            return text.size() <= maxQuoted ? text : text.substr(0, maxQuoted - 3) + "...";
+            return messageText(text, maxQuoted);
         }
 
         std::string formatNumber(double value)
