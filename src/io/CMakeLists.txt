@@ -5,4 +5,7 @@ twinmcs_add_component(io
   PUBLIC_DEPS twinmcs_model
   PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json Boost::headers)
 # Boost 1.74's own Boost.Math headers include a deprecated Boost header; that is not ours to fix.
-set_source_files_properties(PolygonCheck.cpp PROPERTIES COMPILE_DEFINITIONS BOOST_ALLOW_DEPRECATED_HEADERS)
+# Boost.Geometry 1.74's rescaling to 64-bit integers overflows (undefined behaviour, found by fuzzing) on outlines
+# whose coordinates span many orders of magnitude; its authors turn it off by default in later versions.
+set_source_files_properties(PolygonCheck.cpp PROPERTIES
+  COMPILE_DEFINITIONS "BOOST_ALLOW_DEPRECATED_HEADERS;BOOST_GEOMETRY_NO_ROBUSTNESS")

@@ -69,9 +69,9 @@ namespace twinmcs
 
     std::optional<std::string> polygonProblem(const std::vector<Vec2> &points)
     {
-        // Boost.Geometry rescales the points to 64-bit integers for its robust intersection tests, and throws
-        // when a coordinate does not fit (about 1e19 px and beyond). Scaling every point by the same power of
-        // two is exact and changes neither crossings nor winding, so huge outlines are scaled down first.
+        // Boost.Geometry works in doubles here (rescaling to integers is off, see CMakeLists.txt), whose
+        // products overflow for coordinates beyond about 1e154 px. Scaling every point by the same power of two
+        // is exact and changes neither crossings nor winding, so huge outlines are scaled down first.
         double largest = 0.0;
         for (const Vec2 &p : points)
             largest = std::max({largest, std::abs(p.x()), std::abs(p.y())});
