@@ -88,8 +88,7 @@ namespace twinmcs
         }
         catch (const boost::numeric::bad_numeric_cast &e)
         {
-            return std::string("cannot be checked for self-crossings: its coordinates are too large ") +
-                   "(Boost.Geometry: " + e.what() + ")";
+            return std::string("cannot be checked for self-crossings (Boost.Geometry: ") + e.what() + ")";
         }
         catch (const bg::exception &e)
         {
