@@ -16,7 +16,6 @@
 #include <boost/geometry/geometries/point_xy.hpp>
 #include <boost/geometry/geometries/polygon.hpp>
 #pragma GCC diagnostic pop
-#include <boost/numeric/conversion/converter_policies.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -85,10 +84,6 @@ namespace twinmcs
         try
         {
             return boostGeometryProblem(scaled);
-        }
-        catch (const boost::numeric::bad_numeric_cast &e)
-        {
-            return std::string("cannot be checked for self-crossings (Boost.Geometry: ") + e.what() + ")";
         }
         catch (const bg::exception &e)
         {
