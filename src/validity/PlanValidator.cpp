@@ -249,8 +249,14 @@ namespace twinmcs
         class WorkBudget
         {
         public:
-            explicit WorkBudget(std::size_t tests) : left_(tests)
+            explicit WorkBudget(std::size_t splits) : size_(splits), left_(splits)
             {
+            }
+
+            /** The splits the budget started with. */
+            std::size_t size() const
+            {
+                return size_;
             }
 
             /** Takes one split; false (and nothing taken) once the budget is spent. */
@@ -272,6 +278,7 @@ namespace twinmcs
             }
 
         private:
+            std::size_t size_;
             std::size_t left_;
             bool exhausted_{false};
         };
@@ -307,10 +314,10 @@ namespace twinmcs
         }
 
         std::string unverifiedText(const std::string &pair, const std::string &what, double time,
-                                   std::size_t budget)
+                                   const WorkBudget &budget)
         {
             return "checking " + pair + " " + what + " was stopped at t=" + num(time) + ": the work budget of " +
-                   std::to_string(budget) +
+                   std::to_string(budget.size()) +
                    " interval splits is spent (the plan stays very close to something for long stretches), so "
                    "the rest of the plan is not certified";
         }
@@ -395,8 +402,7 @@ namespace twinmcs
 
         // Reports, per pair, the first instant a robot centre is faster than maxSpeed (px/s). Stops, after one
         // report, once the budget is spent.
-        void checkSpeeds(const std::vector<Track> &tracks, double maxSpeed, const Report &report, WorkBudget &budget,
-                         std::size_t budgetSize)
+        void checkSpeeds(const std::vector<Track> &tracks, double maxSpeed, const Report &report, WorkBudget &budget)
         {
             for (const Track &track : tracks)
             {
@@ -410,7 +416,7 @@ namespace twinmcs
                         if (!fast->verified)
                         {
                             report(fast->time, track.name,
-                                   unverifiedText(track.name, "for its speed", fast->time, budgetSize));
+                                   unverifiedText(track.name, "for its speed", fast->time, budget));
                             return;
                         }
                         const SpeedFinding peak = sampledPeak(trajectory, rates, t0, t1, *fast);
@@ -428,7 +434,7 @@ namespace twinmcs
         // pair, on the union of all pairs' waypoint times.
         // Stops, after one report, once the budget is spent.
         void checkContacts(const Scenario &scenario, const std::vector<Piece> &pieces, const std::vector<Track> &tracks,
-                           const Report &report, WorkBudget &budget, std::size_t budgetSize)
+                           const Report &report, WorkBudget &budget)
         {
             std::vector<double> grid;
             for (const Track &track : tracks)
@@ -472,7 +478,7 @@ namespace twinmcs
                             {
                                 report(finding->time, track.name,
                                        unverifiedText(track.name, "against the world bounds", finding->time,
-                                                      budgetSize));
+                                                      budget));
                                 return;
                             }
                             report(finding->time, track.name,
@@ -519,7 +525,7 @@ namespace twinmcs
                     {
                         report(unverified->second, track.name,
                                unverifiedText(track.name, "against obstacles[" + std::to_string(unverified->first) + "]",
-                                              unverified->second, budgetSize));
+                                              unverified->second, budget));
                         return;
                     }
 
@@ -536,7 +542,7 @@ namespace twinmcs
                             {
                                 report(finding->time, track.name,
                                        unverifiedText(track.name, "against " + tracks[q].name, finding->time,
-                                                      budgetSize));
+                                                      budget));
                                 return;
                             }
                             report(finding->time, track.name, contactText(track.name, tracks[q].name, *finding));
@@ -703,9 +709,9 @@ namespace twinmcs
                     report(0.0, spec.name(), spec.name() + " is missing from the plan");
 
         WorkBudget budget(workBudget_);
-        checkSpeeds(tracks, robot.maxSpeed(), report, budget, workBudget_);
+        checkSpeeds(tracks, robot.maxSpeed(), report, budget);
         if (!budget.exhausted())
-            checkContacts(scenario_, obstacles_->pieces, tracks, report, budget, workBudget_);
+            checkContacts(scenario_, obstacles_->pieces, tracks, report, budget);
 
         std::stable_sort(found.begin(), found.end(),
                          [](const Violation &a, const Violation &b) { return a.time < b.time; });
