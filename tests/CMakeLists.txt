@@ -3,6 +3,7 @@
 add_subdirectory(model)
 add_subdirectory(io)
 add_subdirectory(collision)
+add_subdirectory(guide)
 add_subdirectory(state_spaces)
 add_subdirectory(optimizers)
 add_subdirectory(validity)

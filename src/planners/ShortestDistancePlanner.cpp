@@ -97,6 +97,11 @@ namespace twinmcs
 
     double ShortestDistancePlanner::score(std::size_t k, const PairPose &pose) const
     {
+        // The guided goal term (goal_term = guide) replaces the detour model and the heading term: the
+        // cost-to-go already knows the obstacles and the stick's heading.
+        const double guided = guideCost(k, pose);
+        if (std::isfinite(guided))
+            return guided;
         const PairPose &goal = goalPose(k);
         return detour_->remainingDistance(pose.center, goal.center) +
                headingWeight_ * reach_ * headingError(pose.heading, goal.heading);

@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include <twinmcs/planners/StepwisePlanner.h>
+#include <twinmcs/guide/GuideCache.h>
+#include <twinmcs/planners/StepRecovery.h>
 #include <twinmcs/model/PairTrajectory.h>
 #include <twinmcs/state_spaces/MultiPairStateSpace.h>
 #include <twinmcs/state_spaces/SpaceTimePairStateSpace.h>
@@ -14,6 +16,7 @@
 #include <boost/math/constants/constants.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 
@@ -87,7 +90,23 @@ namespace twinmcs
         declareParam<std::string>("stepping", this, &StepwisePlanner::setStepping, &StepwisePlanner::getStepping,
                                   "joint,prioritised");
         declareParam<std::string>("habitat", this, &StepwisePlanner::setHabitat, &StepwisePlanner::getHabitat,
-                                  "goal,current");
+                                  "guide,goal,current");
+        declareParam<std::string>("goal_term", this, &StepwisePlanner::setGoalTerm, &StepwisePlanner::getGoalTerm,
+                                  "guide,straight");
+        declareParam<std::string>("recovery", this, &StepwisePlanner::setRecovery, &StepwisePlanner::getRecovery,
+                                  "guide,none");
+        declareParam<unsigned int>("stuck_steps", this, &StepwisePlanner::setStuckSteps,
+                                   &StepwisePlanner::getStuckSteps, "1:1:1000");
+        declareParam<unsigned int>("recovery_steps", this, &StepwisePlanner::setRecoverySteps,
+                                   &StepwisePlanner::getRecoverySteps, "1:1:1000");
+        declareParam<unsigned int>("bridge_iterations", this, &StepwisePlanner::setBridgeIterations,
+                                   &StepwisePlanner::getBridgeIterations, "0:1000:10000000");
+        declareParam<double>("guide_resolution", this, &StepwisePlanner::setGuideResolution,
+                             &StepwisePlanner::getGuideResolution, "0.:0.5:100.");
+        declareParam<unsigned int>("guide_headings", this, &StepwisePlanner::setGuideHeadings,
+                                   &StepwisePlanner::getGuideHeadings, "4:4:360");
+        declareParam<unsigned int>("guide_cells", this, &StepwisePlanner::setGuideCells,
+                                   &StepwisePlanner::getGuideCells, "1000:1000:100000000");
         declareParam<unsigned int>("evaluations_per_step", this, &StepwisePlanner::setEvaluationsPerStep,
                                    &StepwisePlanner::getEvaluationsPerStep, "0:1:1000000");
         declareParam<unsigned int>("candidate_samples", this, &StepwisePlanner::setCandidateSamples,
@@ -113,6 +132,11 @@ namespace twinmcs
         addPlannerProgressProperty("stalls INTEGER", [this] { return std::to_string(stalls_.load()); });
         addPlannerProgressProperty("best distance to goal REAL",
                                    [this] { return std::to_string(bestDistance_.load()); });
+        addPlannerProgressProperty("recoveries INTEGER", [this] { return std::to_string(recoveries_.load()); });
+        addPlannerProgressProperty("bridges INTEGER", [this] { return std::to_string(bridges_.load()); });
+        addPlannerProgressProperty("guide time REAL", [this] { return std::to_string(guideSeconds_.load()); });
+        addPlannerProgressProperty("guide memory bytes INTEGER",
+                                   [this] { return std::to_string(guideBytes_.load()); });
     }
 
     StepwisePlanner::~StepwisePlanner()
@@ -143,9 +167,59 @@ namespace twinmcs
 
     void StepwisePlanner::setHabitat(const std::string &habitat)
     {
-        if (habitat != "goal" && habitat != "current")
-            throw ompl::Exception(getName(), "habitat must be goal or current, got '" + habitat + "'");
-        goalHabitat_ = habitat == "goal";
+        if (habitat != "guide" && habitat != "goal" && habitat != "current")
+            throw ompl::Exception(getName(), "habitat must be guide, goal or current, got '" + habitat + "'");
+        guideHabitat_ = habitat == "guide";
+        goalHabitat_ = habitat != "current";
+    }
+
+    void StepwisePlanner::setGoalTerm(const std::string &term)
+    {
+        if (term != "guide" && term != "straight")
+            throw ompl::Exception(getName(), "goal_term must be guide or straight, got '" + term + "'");
+        guidedGoal_ = term == "guide";
+    }
+
+    void StepwisePlanner::setRecovery(const std::string &recovery)
+    {
+        if (recovery != "guide" && recovery != "none")
+            throw ompl::Exception(getName(), "recovery must be guide or none, got '" + recovery + "'");
+        recover_ = recovery == "guide";
+    }
+
+    void StepwisePlanner::setStuckSteps(unsigned int steps)
+    {
+        if (steps < 1)
+            throw ompl::Exception(getName(), "stuck_steps must be >= 1, got " + std::to_string(steps));
+        stuckSteps_ = steps;
+    }
+
+    void StepwisePlanner::setRecoverySteps(unsigned int steps)
+    {
+        if (steps < 1)
+            throw ompl::Exception(getName(), "recovery_steps must be >= 1, got " + std::to_string(steps));
+        recoverySteps_ = steps;
+    }
+
+    void StepwisePlanner::setGuideResolution(double resolution)
+    {
+        if (!std::isfinite(resolution) || resolution < 0.0)
+            throw ompl::Exception(getName(), "guide_resolution must be finite and >= 0 px, got " + std::to_string(resolution));
+        guideOptions_ = PairGuideOptions(resolution, guideOptions_.headings(), guideOptions_.maxCells());
+    }
+
+    void StepwisePlanner::setGuideHeadings(unsigned int headings)
+    {
+        if (headings < 4)
+            throw ompl::Exception(getName(), "guide_headings must be >= 4, got " + std::to_string(headings));
+        guideOptions_ = PairGuideOptions(guideOptions_.resolution(), headings, guideOptions_.maxCells());
+    }
+
+    void StepwisePlanner::setGuideCells(unsigned int cells)
+    {
+        if (cells < 1000)
+            throw ompl::Exception(getName(), "guide_cells must be >= 1000, got " + std::to_string(cells));
+        guideOptions_ = PairGuideOptions(guideOptions_.resolution(), guideOptions_.headings(), cells);
     }
 
     void StepwisePlanner::setStepping(const std::string &stepping)
@@ -182,6 +256,10 @@ namespace twinmcs
         evaluations_ = 0;
         stalls_ = 0;
         bestDistance_ = 0.0;
+        recoveries_ = 0;
+        bridges_ = 0;
+        guides_.clear();
+        recovery_.reset();
     }
 
     bool StepwisePlanner::prepare(const ompl::base::State *start)
@@ -247,6 +325,116 @@ namespace twinmcs
         return dimension_ > 0;
     }
 
+    void StepwisePlanner::prepareGuides()
+    {
+        guides_.clear();
+        guideSeconds_ = 0.0;
+        guideBytes_ = 0;
+        recovery_ = std::make_unique<StepRecovery>(si_, stepSize_);
+        if (!view_ || !(guidedGoal_ || guideHabitat_ || recover_))
+            return;
+        const PairGuideOptions options(guideOptions_.resolution(), guideOptions_.headings(), guideOptions_.maxCells(),
+                                       pairChecker_->safetyMargin());
+        const auto started = std::chrono::steady_clock::now();
+        unsigned long bytes = 0;
+        for (std::size_t k = 0; k < view_->pairCount(); ++k)
+        {
+            guides_.push_back(GuideCache::get(pairChecker_->sharedWorld(), goalPoses_[k], options));
+            bytes += guides_.back()->memoryBytes();
+        }
+        guideSeconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+        guideBytes_ = bytes;
+        std::size_t longest = 8;
+        for (const auto &g : guides_)
+            longest = std::max(longest, static_cast<std::size_t>(std::ceil(2.0 * stepSize_ / g->resolution())) + 4);
+        chain_.resize(std::min<std::size_t>(longest, 256));
+        recovery_->setPairs(view_.get(), guides_, [this](const ompl::base::State *from, ompl::base::State *to) {
+            timeStep(from, to);
+        });
+        OMPL_INFORM("%s: guides of %zu pairs in %.3f s (%.1f MB), lattice %.2f px x %u headings", getName().c_str(),
+                    guides_.size(), guideSeconds_.load(), bytes / 1e6, guides_.front()->resolution(),
+                    guides_.front()->headings());
+    }
+
+    double StepwisePlanner::guideCost(std::size_t k, const PairPose &pose) const
+    {
+        if (!guidedGoal_ || k >= guides_.size())
+            return std::numeric_limits<double>::infinity();
+        return guides_[k]->costToGo(pose);
+    }
+
+    bool StepwisePlanner::guideHabitat(std::size_t k, const PairPose &from, PairPose &out) const
+    {
+        if (k >= guides_.size())
+            return false;
+        const std::size_t n = guides_[k]->descent(from, chain_.data(), chain_.size());
+        // The farthest pose of the guide's path that no robot is more than a step away from.
+        for (std::size_t i = n; i-- > 0;)
+        {
+            const PairPose &p = chain_[i];
+            if ((p.robotI() - from.robotI()).norm() <= stepSize_ && (p.robotJ() - from.robotJ()).norm() <= stepSize_)
+            {
+                out = p;
+                return true;
+            }
+        }
+        return false;
+    }
+
+    double StepwisePlanner::progress(const ompl::base::State *state) const
+    {
+        if (!view_)
+        {
+            double d = 0.0;
+            pdef_->getGoal()->isSatisfied(state, &d);
+            return d;
+        }
+        PairStateView::Poses poses;
+        view_->read(state, poses);
+        double sum = 0.0;
+        for (std::size_t k = 0; k < view_->pairCount(); ++k)
+        {
+            const double guided = k < guides_.size() ? guides_[k]->costToGo(poses[k]) : std::numeric_limits<double>::infinity();
+            sum += std::isfinite(guided) ? guided
+                                         : (poses[k].robotI() - goalPoses_[k].robotI()).norm() +
+                                               (poses[k].robotJ() - goalPoses_[k].robotJ()).norm();
+        }
+        return sum;
+    }
+
+    bool StepwisePlanner::guidedEverywhere(const ompl::base::State *state) const
+    {
+        if (!view_ || guides_.empty())
+            return false;
+        PairStateView::Poses poses;
+        view_->read(state, poses);
+        for (std::size_t k = 0; k < view_->pairCount(); ++k)
+        {
+            const bool arrived = (poses[k].robotI() - goalPoses_[k].robotI()).norm() <= stepSize_ &&
+                                 (poses[k].robotJ() - goalPoses_[k].robotJ()).norm() <= stepSize_;
+            if (!arrived && !recovery_->guides(k, poses[k]))
+                return false;
+        }
+        return true;
+    }
+
+    bool StepwisePlanner::bridgeToGoal(const ompl::base::State *current, const ompl::base::PlannerTerminationCondition &ptc)
+    {
+        // Space-time states would need a bridge that plans in time; there the run ends as the paper's does.
+        if (bridgeIterations_ == 0 || (view_ && view_->timed()) || ptc)
+            return false;
+        ++bridges_;
+        std::vector<ompl::base::State *> states;
+        if (!recovery_->bridge(current, pdef_->getGoal(), ptc, bridgeIterations_, states))
+            return false;
+        for (ompl::base::State *state : states)
+        {
+            path_.push_back(state);
+            ++steps_;
+        }
+        return true;
+    }
+
     void StepwisePlanner::makeBox(const ompl::base::State *current, StepProblem &problem)
     {
         problem.lower.resize(dimension_);
@@ -265,12 +453,20 @@ namespace twinmcs
                 arrived_[k] = (c[0] - g[0]).norm() <= s && (c[1] - g[1]).norm() <= s;
                 fixed_[k] = arrived_[k];
                 fixedPoses_[k] = goalPoses_[k];
+                fromCost_[k] = guideCost(k, poses[k]);
+                PairPose along;
+                const bool guided = guideHabitat_ && !arrived_[k] && guideHabitat(k, poses[k], along);
+                const Vec2 onGuide[2] = {along.robotI(), along.robotJ()};
                 for (std::size_t r = 0; r < 2; ++r)
                 {
-                    // The habitat: the robot's step straight toward its goal (or its current centre).
+                    // The habitat: the robot's place one step along the guide, or its step straight toward its
+                    // goal (or its current centre).
                     const Vec2 toGoal = g[r] - c[r];
                     const double len = toGoal.norm();
-                    const Vec2 habitat = !goalHabitat_ ? c[r] : len <= s ? g[r] : Vec2(c[r] + (s / len) * toGoal);
+                    const Vec2 habitat = guided         ? onGuide[r]
+                                         : !goalHabitat_ ? c[r]
+                                         : len <= s      ? g[r]
+                                                         : Vec2(c[r] + (s / len) * toGoal);
                     for (std::size_t a = 0; a < 2; ++a)
                     {
                         const std::size_t v = 4 * k + 2 * r + a;
@@ -455,9 +651,21 @@ namespace twinmcs
         for (std::size_t k = 0; k < n; ++k)
         {
             const Vec2 gi = goalPoses_[k].robotI(), gj = goalPoses_[k].robotJ();
-            numerator += StepFitness::goalPart(from[k].robotI(), to[k].robotI(), gi) +
-                         StepFitness::goalPart(from[k].robotJ(), to[k].robotJ(), gj);
-            denominator += (gi - from[k].robotI()).norm() + (gj - from[k].robotJ()).norm() + 2.0 * s;
+            if (std::isfinite(fromCost_[k]))
+            {
+                // The guided goal term: the robots' move plus the pair's cost-to-go from where it arrives (a pose
+                // the guide does not reach counts as worse than any one step away that it does).
+                const double guided = guideCost(k, to[k]);
+                numerator += 0.5 * ((to[k].robotI() - from[k].robotI()).norm() + (to[k].robotJ() - from[k].robotJ()).norm()) +
+                             (std::isfinite(guided) ? guided : fromCost_[k] + 4.0 * s);
+                denominator += fromCost_[k] + 2.0 * s;
+            }
+            else
+            {
+                numerator += StepFitness::goalPart(from[k].robotI(), to[k].robotI(), gi) +
+                             StepFitness::goalPart(from[k].robotJ(), to[k].robotJ(), gj);
+                denominator += (gi - from[k].robotI()).norm() + (gj - from[k].robotJ()).norm() + 2.0 * s;
+            }
             if (!fixed_[k])
             {
                 const Vec2 d(x[4 * k + 2] - x[4 * k], x[4 * k + 3] - x[4 * k + 1]);
@@ -521,6 +729,7 @@ namespace twinmcs
         }
         OMPL_INFORM("%s: planning with %s, %s, %u decision variables, step %g", getName().c_str(), rule_.c_str(),
                     view_ ? "robot pairs" : "generic real coordinates", dimension_, stepSize_);
+        prepareGuides();
 
         const ompl::base::Goal &goal = *pdef_->getGoal();
         double bestDistance = std::numeric_limits<double>::infinity();
@@ -545,6 +754,11 @@ namespace twinmcs
             ++stepEvaluations;
             return f;
         };
+        // Stuck detection (recovery = guide): the least sum of goal distances so far and the steps since it fell.
+        double bestProgress = recover_ ? progress(start) : 0.0;
+        unsigned int sinceProgress = 0;
+        unsigned int recoveryLeft = 0;
+        unsigned int stretch = recoverySteps_;
         unsigned int stallsInRow = 0;
         while (!exact_ && !ptc && steps_ < maxSteps_)
         {
@@ -561,33 +775,79 @@ namespace twinmcs
                 goal.isSatisfied(goalState_, &bestDistance);
                 break;
             }
-            makeBox(current, problem);
-            stepEvaluations = 0;
-            recorded = 0;
-            strictMotion_ = false;
-            const bool moved = takeStep(current, problem, next, ptc);
+            bool stuck = false;
+            bool guideFailed = false;
+            bool moved = false;
+            if (recoveryLeft > 0)
+            {
+                // Recovering: the pairs follow their guides; where they cannot, only a bridge can help.
+                --recoveryLeft;
+                moved = recovery_->guideStep(current, next, stepSize_);
+                guideFailed = !moved;
+                if (!moved)
+                    recoveryLeft = 0;
+            }
+            else
+            {
+                makeBox(current, problem);
+                stepEvaluations = 0;
+                recorded = 0;
+                strictMotion_ = false;
+                moved = takeStep(current, problem, next, ptc);
+            }
             // A step that finds no feasible move is a wait; it still counts as a step.
             ++steps_;
             if (!moved)
             {
                 ++stalls_;
-                if (++stallsInRow >= maxStalls_)
+                if (++stallsInRow >= maxStalls_ && !recover_)
                     break;
+                stuck = stallsInRow >= maxStalls_ && !guideFailed;
                 // Among moving obstacles a wait is a step in time: the pairs stay where they are, time passes.
-                if (waitInPlace(current, next))
+                if (!stuck && !guideFailed && waitInPlace(current, next))
                     path_.push_back(si_->cloneState(next));
+            }
+            else
+            {
+                stallsInRow = 0;
+                path_.push_back(si_->cloneState(next));
+                double distance = std::numeric_limits<double>::infinity();
+                exact_ = goal.isSatisfied(next, &distance);
+                if (exact_ || distance < bestDistance)
+                {
+                    bestDistance = distance;
+                    bestIndex = path_.size() - 1;
+                }
+                bestDistance_ = bestDistance;
+            }
+            if (!recover_ || exact_)
+                continue;
+            const double now = progress(path_.back());
+            if (now < bestProgress - 1e-9)
+            {
+                bestProgress = now;
+                sinceProgress = 0;
+            }
+            else
+                ++sinceProgress;
+            if (recoveryLeft > 0 || (!stuck && !guideFailed && sinceProgress < stuckSteps_))
+                continue;
+            // Stuck: follow the guides for a stretch (twice as long as the last), or bridge to the goal when the
+            // guides cannot help; a failed bridge ends the run.
+            sinceProgress = 0;
+            stallsInRow = 0;
+            if (!guideFailed && guidedEverywhere(path_.back()))
+            {
+                ++recoveries_;
+                recoveryLeft = stretch;
+                stretch = stretch > std::numeric_limits<unsigned int>::max() / 2 ? stretch : 2 * stretch;
                 continue;
             }
-            stallsInRow = 0;
-            path_.push_back(si_->cloneState(next));
-            double distance = std::numeric_limits<double>::infinity();
-            exact_ = goal.isSatisfied(next, &distance);
-            if (exact_ || distance < bestDistance)
-            {
-                bestDistance = distance;
-                bestIndex = path_.size() - 1;
-            }
-            bestDistance_ = bestDistance;
+            if (!bridgeToGoal(path_.back(), ptc))
+                break;
+            exact_ = true;
+            bestIndex = path_.size() - 1;
+            goal.isSatisfied(path_.back(), &bestDistance);
         }
         si_->freeState(scratch);
         si_->freeState(next);

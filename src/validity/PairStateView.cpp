@@ -4,6 +4,10 @@
 #include <twinmcs/state_spaces/StickPairStateSpace.h>
 #include <twinmcs/validity/PairStateView.h>
 
+#include <boost/math/constants/constants.hpp>
+
+#include <cmath>
+
 #include <ompl/util/Exception.h>
 
 namespace twinmcs
@@ -18,7 +22,8 @@ namespace twinmcs
         void setPose(const PairPose &pose, StickPairStateSpace::StateType *s)
         {
             s->setCenter(pose.center.x(), pose.center.y());
-            s->setHeading(pose.heading);
+            // SO(2) holds headings in [-pi, pi]; a pose may carry any angle (remainder leaves those inside as they are).
+            s->setHeading(std::remainder(pose.heading, 2.0 * boost::math::constants::pi<double>()));
             s->setSeparation(pose.separation);
         }
     }  // namespace

@@ -13,3 +13,6 @@ twinmcs_add_test(test_cli_validate_and_render_commands SOURCES test_validate_and
   LIBS twinmcs Boost::filesystem)
 twinmcs_add_test(test_cli_bench_command SOURCES test_bench_command.cpp LIBS twinmcs Boost::filesystem)
 twinmcs_add_test(test_cli_atomic_outputs SOURCES test_atomic_outputs.cpp LIBS Boost::filesystem)
+twinmcs_add_test(test_cli_paper_reading_reproduces SOURCES test_paper_reading_reproduces.cpp
+  LIBS Boost::filesystem)
+set_tests_properties(test_cli_paper_reading_reproduces PROPERTIES TIMEOUT 900 COST 50)

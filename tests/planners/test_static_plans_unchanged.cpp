@@ -2,6 +2,8 @@
 // A static scenario plans exactly as before planning among moving obstacles existed: the plans of fixed
 // seeds equal, waypoint by waypoint, the plan files written by the tool at commit 07e6f0c (before space-time
 // planning), kept in tests/data/golden/. Regenerate them only for an intended change of static planning.
+// The step-wise planners run in the paper's reading (goal_term = straight, habitat = goal, recovery = none),
+// the one docs/results.md reports: the guide, its habitat and the recovery leave that reading as it was.
 #define BOOST_TEST_MODULE static_plans_unchanged
 #include <boost/test/unit_test.hpp>
 
@@ -24,6 +26,11 @@ namespace
         Quiet() { ompl::msg::setLogLevel(ompl::msg::LOG_WARN); }
     };
 
+    std::vector<std::pair<std::string, std::string>> paperReading()
+    {
+        return {{"goal_term", "straight"}, {"habitat", "goal"}, {"recovery", "none"}};
+    }
+
     void expectSamePlan(const std::string &planner, std::uint64_t seed)
     {
         const Scenario scenario = loadScenario("scenarios/paper-static-10.yaml");
@@ -33,6 +40,8 @@ namespace
         request.planner = planner;
         request.seed = seed;
         request.timeLimit = 30.0;
+        if (planner != "rrtconnect")
+            request.params = paperReading();
         const Plan plan = planScenario(scenario, request, PlannerRegistry::builtIn());
         BOOST_TEST_REQUIRE((plan.status == golden.status));
         BOOST_TEST_REQUIRE(plan.pairs.size() == golden.pairs.size());

@@ -30,7 +30,9 @@ namespace twinmcs
      *     rectangles inflated by the pair's reach plus rectangle_margin; straight if visible, else around the
      *     shorter side of the first blocker) + heading_weight * reach * |heading - goal heading|
      *
-     * (ties go to the earlier candidate). Every pair's best move is tried jointly first; if that joint motion
+     * (ties go to the earlier candidate); with the framework's goal_term = guide (the default) they are ranked
+     * by the pair's cost-to-go instead (StepwisePlanner::guideCost), which knows the real obstacles and the
+     * stick's heading; goal_term = straight is the reading above. Every pair's best move is tried jointly first; if that joint motion
      * is refused, the pairs from the lowest priority up try their next-best moves, a pair that finds none
      * waiting, until a joint motion is accepted or every pair waits. Among moving
      * obstacles the rectangles are those of the obstacles where they will be at the end of the step, and a

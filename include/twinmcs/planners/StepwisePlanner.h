@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 
+#include <twinmcs/guide/PairGuide.h>
 #include <twinmcs/optimizers/StepOptimizer.h>
 #include <twinmcs/planners/StepFitness.h>
 #include <twinmcs/validity/PairStateView.h>
@@ -20,6 +21,7 @@
 namespace twinmcs
 {
     class PairValidityChecker;
+    class StepRecovery;
 
     /**
      * The step-wise (local) planning scheme of the Konar group (Chakraborty, Konar et al., "Cooperative
@@ -112,12 +114,13 @@ namespace twinmcs
 
         /**
          * The initial habitat of each step's search (Algorithm 2's input C, which the paper leaves open):
-         * "goal" (default): every robot's step straight toward its goal (the greedy move, or the goal itself
-         * when within a step); "current": the current centres (in full_step mode a no-move, infeasible).
+         * "guide" (default): the pose one step along the pair's guide (as "goal" where the pair has no guide);
+         * "goal": every robot's step straight toward its goal (the greedy move, or the goal itself when within
+         * a step); "current": the current centres (in full_step mode a no-move, infeasible).
          * @throws ompl::Exception naming habitat and the value for anything else.
          */
         void setHabitat(const std::string &habitat);
-        std::string getHabitat() const { return goalHabitat_ ? "goal" : "current"; }
+        std::string getHabitat() const { return guideHabitat_ ? "guide" : goalHabitat_ ? "goal" : "current"; }
 
         /**
          * Several pairs: "joint" (default): one search over all pairs' centres (4 numbers a pair), one certified
@@ -138,6 +141,57 @@ namespace twinmcs
          */
         void setEvaluationsPerStep(unsigned int evaluations) { evaluationsPerStep_ = evaluations; }
         unsigned int getEvaluationsPerStep() const { return evaluationsPerStep_; }
+
+        /**
+         * The goal term of the fitness: "guide" (default): each pair's cost-to-go to its goal over the poses it
+         * can take (PairGuide, a navigation function that knows the stick and the static obstacles);
+         * "straight": the paper's straight-line distance of every robot to its goal. A pair the guide does not
+         * reach, and a problem without robot pairs, use the straight term.
+         * @throws ompl::Exception naming goal_term and the value for anything else.
+         */
+        void setGoalTerm(const std::string &term);
+        std::string getGoalTerm() const { return guidedGoal_ ? "guide" : "straight"; }
+
+        /**
+         * What a stuck search does: "guide" (default): after stuck_steps steps without a new least sum of
+         * cost-to-go (or max_stalls waits in a row), the pairs follow their guides for recovery_steps steps
+         * (twice as many each time it happens again), then the search resumes; where the guides cannot move
+         * them, a certified RRT-Connect bridge of at most bridge_iterations iterations joins the current state
+         * to the goal, and the run ends when that fails too. "none": the paper's: the run ends after
+         * max_stalls waits in a row. @throws ompl::Exception naming recovery and the value otherwise.
+         */
+        void setRecovery(const std::string &recovery);
+        std::string getRecovery() const { return recover_ ? "guide" : "none"; }
+
+        /** Steps without progress that make a search stuck. @throws ompl::Exception naming stuck_steps unless >= 1. */
+        void setStuckSteps(unsigned int steps);
+        /** Default 8. */
+        unsigned int getStuckSteps() const { return stuckSteps_; }
+
+        /** Steps of the first guide-following stretch. @throws ompl::Exception naming recovery_steps unless >= 1. */
+        void setRecoverySteps(unsigned int steps);
+        /** Default 10. */
+        unsigned int getRecoverySteps() const { return recoverySteps_; }
+
+        /** RRT-Connect iterations a bridge may take (0: no bridge); default 20000. */
+        void setBridgeIterations(unsigned int iterations) { bridgeIterations_ = iterations; }
+        unsigned int getBridgeIterations() const { return bridgeIterations_; }
+
+        /**
+         * The guide's lattice spacing, px (0, the default: the finest that keeps guide_cells).
+         * @throws ompl::Exception naming guide_resolution unless finite and >= 0.
+         */
+        void setGuideResolution(double resolution);
+        double getGuideResolution() const { return guideOptions_.resolution(); }
+        /** The guide's heading bins. @throws ompl::Exception naming guide_headings unless >= 4. Default 32. */
+        void setGuideHeadings(unsigned int headings);
+        unsigned int getGuideHeadings() const { return guideOptions_.headings(); }
+        /**
+         * The most lattice cells of one pair's guide (8 bytes each). @throws ompl::Exception naming guide_cells
+         * unless >= 1000. Default 1048576.
+         */
+        void setGuideCells(unsigned int cells);
+        unsigned int getGuideCells() const { return static_cast<unsigned int>(guideOptions_.maxCells()); }
 
         /** Candidates kept per step for getPlannerData() (0: none); default 8. */
         void setCandidateSamples(unsigned int samples) { candidateSamples_ = samples; }
@@ -165,6 +219,13 @@ namespace twinmcs
         unsigned long getStallCount() const { return stalls_; }
         /** The smallest distance to the goal reached by the last solve() (goal's distance measure). */
         double getBestGoalDistance() const { return bestDistance_; }
+        /** Guide-following stretches and RRT-Connect bridges of the last solve(). */
+        unsigned long getRecoveryCount() const { return recoveries_; }
+        unsigned long getBridgeCount() const { return bridges_; }
+        /** Time the last solve() spent obtaining its guides (building, or finding them cached), s. */
+        double getGuideSeconds() const { return guideSeconds_; }
+        /** Memory of the last solve()'s guides, bytes. */
+        unsigned long getGuideBytes() const { return guideBytes_; }
 
     protected:
         /**
@@ -221,6 +282,11 @@ namespace twinmcs
         bool waitInPlace(const ompl::base::State *current, ompl::base::State *next) const;
         /** The robot centres' speed limit on a space-time space (px/s); 0 without time. */
         double maxSpeed() const { return maxSpeed_; }
+        /**
+         * Pair k's guided goal distance at `pose` (PairGuide::costToGo, px) when the goal term is the guide and
+         * pair k has a guide reaching `pose`; infinity otherwise (the caller then uses its straight term).
+         */
+        double guideCost(std::size_t k, const PairPose &pose) const;
         /** Adds `count` to the fitness-evaluation statistics (a derived rule's candidate evaluations). */
         void countEvaluations(unsigned long count) { evaluations_ += count; }
 
@@ -237,6 +303,16 @@ namespace twinmcs
         /** One prioritised step of all pairs into `next`; false if the joint motion is not valid (a wait). */
         bool prioritisedStep(const ompl::base::State *current, StepProblem &problem, ompl::base::State *next,
                              const ompl::base::PlannerTerminationCondition &ptc);
+        /** Obtains each pair's guide (GuideCache) when the goal term, the habitat or the recovery needs one. */
+        void prepareGuides();
+        /** The measure of progress that stuck detection watches: the sum of the pairs' goal distances. */
+        double progress(const ompl::base::State *state) const;
+        /** True if every pair not yet within a step of its goal has a guide that reaches it from `state`. */
+        bool guidedEverywhere(const ompl::base::State *state) const;
+        /** Pair k's pose one step along its guide from `from` into `out`; false if it has no guide there. */
+        bool guideHabitat(std::size_t k, const PairPose &from, PairPose &out) const;
+        /** An RRT-Connect bridge from `current` to the goal; on success its states are appended to the path. */
+        bool bridgeToGoal(const ompl::base::State *current, const ompl::base::PlannerTerminationCondition &ptc);
         /** True if every robot (pair mode) or the state (generic) is within one step of the goal state. */
         bool goalWithinStep(const ompl::base::State *current) const;
         void freeMemory();
@@ -253,6 +329,13 @@ namespace twinmcs
         bool projectSeparation_{true};
         bool fullStep_{true};
         bool goalHabitat_{true};
+        bool guideHabitat_{true};
+        bool guidedGoal_{true};
+        bool recover_{true};
+        unsigned int stuckSteps_{8};
+        unsigned int recoverySteps_{10};
+        unsigned int bridgeIterations_{20000};
+        PairGuideOptions guideOptions_{};
         unsigned int candidateSamples_{8};
         unsigned int evaluationsPerStep_{0};
 
@@ -278,6 +361,12 @@ namespace twinmcs
         /** True while a step's search checks the motion to every candidate (after a refused motion). */
         bool strictMotion_{false};
 
+        // The guides of the problem being solved (shared through GuideCache) and what recovers a stuck search.
+        std::vector<std::shared_ptr<const PairGuide>> guides_;
+        std::array<double, PairStateView::kMaxPairs> fromCost_{};
+        std::unique_ptr<StepRecovery> recovery_;
+        mutable std::vector<PairPose> chain_;
+
         // The path and the sampled candidates (owned).
         std::vector<ompl::base::State *> path_;
         std::vector<std::pair<std::size_t, ompl::base::State *>> candidates_;
@@ -287,6 +376,10 @@ namespace twinmcs
         std::atomic<unsigned long> evaluations_{0};
         std::atomic<unsigned long> stalls_{0};
         std::atomic<double> bestDistance_{0.0};
+        std::atomic<unsigned long> recoveries_{0};
+        std::atomic<unsigned long> bridges_{0};
+        std::atomic<double> guideSeconds_{0.0};
+        std::atomic<unsigned long> guideBytes_{0};
     };
 
     using StepwisePlannerPtr = std::shared_ptr<StepwisePlanner>;

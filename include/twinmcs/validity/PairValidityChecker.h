@@ -47,6 +47,8 @@ namespace twinmcs
         double clearance(const PairStateView::Poses &poses, double cap = CollisionWorld::kNoCap, double t = 0.0) const;
 
         const CollisionWorld &world() const { return *world_; }
+        /** The world, shared (for precomputed structures, such as guides, that are keyed on it). */
+        const std::shared_ptr<const CollisionWorld> &sharedWorld() const { return world_; }
         const PairStateView &view() const { return view_; }
         double safetyMargin() const { return safetyMargin_; }
 

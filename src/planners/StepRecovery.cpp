@@ -1,0 +1,171 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include <twinmcs/planners/StepRecovery.h>
+
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/PathSimplifier.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/util/Exception.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <utility>
+
+namespace twinmcs
+{
+    StepRecovery::StepRecovery(ompl::base::SpaceInformationPtr si, double stepSize)
+      : si_(std::move(si)), stepSize_(stepSize)
+    {
+        if (!si_)
+            throw ompl::Exception("StepRecovery", "needs space information, got null");
+        if (!std::isfinite(stepSize) || stepSize <= 0.0)
+            throw ompl::Exception("StepRecovery", "the step must be finite and > 0, got " + std::to_string(stepSize));
+    }
+
+    void StepRecovery::setPairs(const PairStateView *view, std::vector<std::shared_ptr<const PairGuide>> guides,
+                                std::function<void(const ompl::base::State *, ompl::base::State *)> timeStep)
+    {
+        view_ = view;
+        guides_ = std::move(guides);
+        timeStep_ = std::move(timeStep);
+        // The path of one step, at most: a step's length over the finest lattice spacing, and some to spare.
+        std::size_t longest = 8;
+        for (const auto &g : guides_)
+            if (g)
+                longest = std::max(longest, static_cast<std::size_t>(std::ceil(2.0 * stepSize_ / g->resolution())) + 4);
+        chain_.resize(std::min<std::size_t>(longest, 256));
+    }
+
+    bool StepRecovery::guides(std::size_t k, const PairPose &pose) const
+    {
+        return k < guides_.size() && guides_[k] && std::isfinite(guides_[k]->costToGo(pose));
+    }
+
+    double StepRecovery::robotShift(const PairPose &a, const PairPose &b)
+    {
+        return std::max((b.robotI() - a.robotI()).norm(), (b.robotJ() - a.robotJ()).norm());
+    }
+
+    bool StepRecovery::tryMove(const ompl::base::State *current, const PairStateView::Poses &to,
+                               ompl::base::State *next) const
+    {
+        view_->write(to, next);
+        view_->setTime(next, view_->time(current));
+        if (timeStep_)
+            timeStep_(current, next);
+        return si_->isValid(next) && si_->checkMotion(current, next);
+    }
+
+    bool StepRecovery::guideStep(const ompl::base::State *current, ompl::base::State *next, double arrivedDistance)
+    {
+        if (view_ == nullptr)
+            return false;
+        const std::size_t n = view_->pairCount();
+        PairStateView::Poses from, to;
+        view_->read(current, from);
+        // Each pair's farthest pose along its guide within one step that it can reach alone.
+        PairStateView::Poses target = from;
+        std::array<bool, PairStateView::kMaxPairs> moves{};
+        bool any = false;
+        for (std::size_t k = 0; k < n; ++k)
+        {
+            if (k >= guides_.size() || !guides_[k])
+                continue;
+            const PairPose &goal = guides_[k]->goal();
+            if ((from[k].robotI() - goal.robotI()).norm() <= arrivedDistance &&
+                (from[k].robotJ() - goal.robotJ()).norm() <= arrivedDistance)
+                continue;
+            const std::size_t length = guides_[k]->descent(from[k], chain_.data(), chain_.size());
+            for (std::size_t i = length; i-- > 0;)
+            {
+                if (robotShift(from[k], chain_[i]) > stepSize_ || robotShift(from[k], chain_[i]) <= 1e-9)
+                    continue;
+                to = from;
+                to[k] = chain_[i];
+                if (tryMove(current, to, next))
+                {
+                    target[k] = chain_[i];
+                    moves[k] = true;
+                    any = true;
+                    break;
+                }
+            }
+        }
+        if (!any)
+            return false;
+        // All together when the joint motion is valid; else the first pair that could move alone does.
+        if (tryMove(current, target, next))
+            return true;
+        for (std::size_t k = 0; k < n; ++k)
+        {
+            if (!moves[k])
+                continue;
+            to = from;
+            to[k] = target[k];
+            if (tryMove(current, to, next))
+                return true;
+        }
+        return false;
+    }
+
+    bool StepRecovery::bridge(const ompl::base::State *current, const ompl::base::GoalPtr &goal,
+                              const ompl::base::PlannerTerminationCondition &ptc, unsigned int iterations,
+                              std::vector<ompl::base::State *> &out) const
+    {
+        if (iterations == 0)
+            return false;
+        auto pdef = std::make_shared<ompl::base::ProblemDefinition>(si_);
+        pdef->addStartState(current);
+        pdef->setGoal(goal);
+        ompl::geometric::RRTConnect rrt(si_);
+        rrt.setProblemDefinition(pdef);
+        rrt.setup();
+        unsigned int polls = 0;
+        // RRT-Connect polls its condition once an iteration: counting the polls makes the budget deterministic.
+        const ompl::base::PlannerTerminationCondition budget = ompl::base::plannerOrTerminationCondition(
+            ptc, ompl::base::PlannerTerminationCondition([&polls, iterations] { return ++polls > iterations; }));
+        const ompl::base::PlannerStatus status = rrt.solve(budget);
+        if (status != ompl::base::PlannerStatus::EXACT_SOLUTION)
+        {
+            rrt.clear();
+            return false;
+        }
+        auto &path = *pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>();
+        ompl::geometric::PathSimplifier simplifier(si_);
+        simplifier.reduceVertices(path);
+        simplifier.shortcutPath(path);
+        // Cut every segment into steps of at most one step's length (the space's distance bounds how far any
+        // point moves, so it bounds the robots' displacement); the pieces lie on the certified segment and are
+        // checked again.
+        std::vector<ompl::base::State *> pieces;
+        for (std::size_t i = 1; i < path.getStateCount(); ++i)
+        {
+            const ompl::base::State *a = path.getState(i - 1), *b = path.getState(i);
+            const unsigned int m =
+                std::max(1u, static_cast<unsigned int>(std::ceil(si_->distance(a, b) / stepSize_ - 1e-9)));
+            bool accepted = true;
+            for (unsigned int p = 1; p <= m && accepted; ++p)
+            {
+                ompl::base::State *piece = si_->allocState();
+                si_->getStateSpace()->interpolate(a, b, static_cast<double>(p) / m, piece);
+                accepted = si_->checkMotion(pieces.empty() ? a : pieces.back(), piece);
+                pieces.push_back(piece);
+            }
+            if (!accepted)
+            {
+                // A piece the validator does not accept again: keep the whole segment, which it accepted.
+                for (ompl::base::State *piece : pieces)
+                    si_->freeState(piece);
+                pieces.assign(1, si_->cloneState(b));
+            }
+            // A goal sample may hold its heading a rounding error past pi.
+            for (ompl::base::State *piece : pieces)
+                si_->enforceBounds(piece);
+            out.insert(out.end(), pieces.begin(), pieces.end());
+            pieces.clear();
+        }
+        rrt.clear();
+        return true;
+    }
+}  // namespace twinmcs
