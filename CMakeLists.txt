@@ -53,6 +53,7 @@ set_target_properties(twinmcs PROPERTIES VERSION ${PROJECT_VERSION}
   SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
 
 add_subdirectory(src/cli)
+add_subdirectory(tools)
 
 include(TwinmcsInstall)
 

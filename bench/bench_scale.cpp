@@ -11,6 +11,7 @@
 // polygons of the paper's sizes, drawn with a fixed seed, none within 100 px of the left and right edges,
 // where the pairs start (left) and end (right), their order reversed so that their paths cross.
 #include <twinmcs/io/ScenarioLoader.h>
+#include <twinmcs/io/ScenarioWriter.h>
 #include <twinmcs/model/ModelError.h>
 #include <twinmcs/model/Plan.h>
 #include <twinmcs/planners/ScenarioPlanner.h>
@@ -146,62 +147,6 @@ namespace twinmcs
                             RobotSpec(5.0, 20.0), StickSpec(20.0, 10.0, 0.5), 2.0, std::move(list), std::move(specs));
         }
 
-        /** "[x, y]" with every digit needed to read back the same double. */
-        std::string point(const Vec2 &p)
-        {
-            std::ostringstream out;
-            out << std::setprecision(std::numeric_limits<double>::max_digits10) << '[' << p.x() << ", " << p.y() << ']';
-            return out.str();
-        }
-
-        std::string number(double v)
-        {
-            std::ostringstream out;
-            out << std::setprecision(std::numeric_limits<double>::max_digits10) << v;
-            return out.str();
-        }
-
-        /** The scenario as a FORMATS.md section 1 file (static obstacles only, as generated). */
-        std::string toYaml(const Scenario &s)
-        {
-            std::ostringstream out;
-            const WorldBounds &b = s.bounds();
-            out << "name: " << s.name() << "\nworld:\n  bounds: [" << number(b.xmin()) << ", " << number(b.ymin())
-                << ", " << number(b.xmax()) << ", " << number(b.ymax()) << "]\nrobot:\n  radius: "
-                << number(s.robot().radius()) << "\n  max_speed: " << number(s.robot().maxSpeed())
-                << "\nstick:\n  length: " << number(s.stick().length()) << "\n  width: " << number(s.stick().width())
-                << "\n  tolerance: " << number(s.stick().tolerance())
-                << "\ngoal_tolerance: " << number(s.goalTolerance()) << "\nobstacles:\n";
-            for (const Obstacle &o : s.obstacles())
-            {
-                switch (o.shape())
-                {
-                    case Obstacle::Shape::Circle:
-                        out << "  - {type: circle, center: " << point(o.center()) << ", radius: " << number(o.radius())
-                            << "}\n";
-                        break;
-                    case Obstacle::Shape::Rectangle:
-                        out << "  - {type: rectangle, center: " << point(o.center()) << ", size: " << point(o.size())
-                            << ", angle: " << number(o.angle()) << "}\n";
-                        break;
-                    case Obstacle::Shape::Polygon:
-                    {
-                        out << "  - {type: polygon, points: [";
-                        for (std::size_t k = 0; k < o.outline().size(); ++k)
-                            out << (k == 0 ? "" : ", ") << point(o.outline()[k]);
-                        out << "]}\n";
-                        break;
-                    }
-                }
-            }
-            out << "pairs:\n";
-            for (const PairSpec &p : s.pairs())
-                out << "  - name: " << p.name() << "\n    start: {i: " << point(p.start().i)
-                    << ", j: " << point(p.start().j) << "}\n    goal: {i: " << point(p.goal().i)
-                    << ", j: " << point(p.goal().j) << "}\n";
-            return out.str();
-        }
-
         /** True if the two scenarios hold the same obstacles, bit for bit (the YAML round trip lost nothing). */
         bool sameObstacles(const Scenario &a, const Scenario &b)
         {
@@ -329,7 +274,7 @@ namespace twinmcs
             {
                 const Clock::time_point written = Clock::now();
                 {
-                    const std::string yaml = toYaml(scenario);
+                    const std::string yaml = writeScenarioYaml(scenario);
                     std::ofstream file(yamlFile, std::ios::binary | std::ios::trunc);
                     file << yaml;
                     row.yamlKiB = static_cast<double>(yaml.size()) / 1024.0;

@@ -210,8 +210,9 @@ namespace twinmcs
 
     void StepwisePlanner::setGuideHeadings(unsigned int headings)
     {
-        if (headings < 4)
-            throw ompl::Exception(getName(), "guide_headings must be >= 4, got " + std::to_string(headings));
+        if (headings < 4 || headings % 4 != 0)
+            throw ompl::Exception(getName(), "guide_headings must be a multiple of 4 and >= 4, got " +
+                                                 std::to_string(headings));
         guideOptions_ = PairGuideOptions(guideOptions_.resolution(), headings, guideOptions_.maxCells());
     }
 
@@ -245,6 +246,9 @@ namespace twinmcs
         if (goalState_ != nullptr)
             si_->freeState(goalState_);
         goalState_ = nullptr;
+        if (probe_ != nullptr)
+            si_->freeState(probe_);
+        probe_ = nullptr;
     }
 
     void StepwisePlanner::clear()
@@ -328,6 +332,7 @@ namespace twinmcs
     void StepwisePlanner::prepareGuides()
     {
         guides_.clear();
+        hasCarrot_.fill(false);
         guideSeconds_ = 0.0;
         guideBytes_ = 0;
         recovery_ = std::make_unique<StepRecovery>(si_, stepSize_);
@@ -348,6 +353,7 @@ namespace twinmcs
         for (const auto &g : guides_)
             longest = std::max(longest, static_cast<std::size_t>(std::ceil(2.0 * stepSize_ / g->resolution())) + 4);
         chain_.resize(std::min<std::size_t>(longest, 256));
+        carrotChain_.resize(kCarrotHorizon);
         recovery_->setPairs(view_.get(), guides_, [this](const ompl::base::State *from, ompl::base::State *to) {
             timeStep(from, to);
         });
@@ -360,13 +366,65 @@ namespace twinmcs
     {
         if (!guidedGoal_ || k >= guides_.size())
             return std::numeric_limits<double>::infinity();
+        if (hasCarrot_[k])
+            return PairGuide::travel(pose, carrot_[k]) + carrotCost_[k];
         return guides_[k]->costToGo(pose);
+    }
+
+    void StepwisePlanner::chooseCarrot(std::size_t k, const ompl::base::State *current, const PairStateView::Poses &poses)
+    {
+        hasCarrot_[k] = false;
+        // Among moving obstacles a straight motion's validity depends on its timing: no carrot there.
+        if (k >= guides_.size() || view_->timed())
+            return;
+        const std::size_t n = guides_[k]->descent(poses[k], carrotChain_.data(), carrotChain_.size());
+        if (n == 0)
+            return;
+        if (probe_ == nullptr)
+            probe_ = si_->allocState();
+        PairStateView::Poses moved = poses;
+        const auto visible = [&](std::size_t i) {
+            moved[k] = carrotChain_[i];
+            view_->write(moved, probe_);
+            return si_->isValid(probe_) && si_->checkMotion(current, probe_);
+        };
+        // The farthest pose of the guide's path that a straight certified motion reaches (the goal itself, or a
+        // binary search along the path, which is a heuristic: what is visible need not be a prefix).
+        std::size_t best = n;
+        if (visible(n - 1))
+            best = n - 1;
+        else if (n > 1 && visible(0))
+        {
+            std::size_t lo = 0, hi = n - 1;
+            while (hi - lo > 1)
+            {
+                const std::size_t mid = lo + (hi - lo) / 2;
+                (visible(mid) ? lo : hi) = mid;
+            }
+            best = lo;
+        }
+        if (best == n)
+            return;
+        carrot_[k] = carrotChain_[best];
+        carrotCost_[k] = guides_[k]->costToGo(carrot_[k]);
+        hasCarrot_[k] = std::isfinite(carrotCost_[k]);
     }
 
     bool StepwisePlanner::guideHabitat(std::size_t k, const PairPose &from, PairPose &out) const
     {
         if (k >= guides_.size())
             return false;
+        if (hasCarrot_[k])
+        {
+            // One step of the straight motion to the carrot.
+            const PairPose &to = carrot_[k];
+            const double shift = std::max((to.robotI() - from.robotI()).norm(), (to.robotJ() - from.robotJ()).norm());
+            const double f = shift <= stepSize_ ? 1.0 : stepSize_ / shift;
+            out.center = from.center + f * (to.center - from.center);
+            out.heading = from.heading + f * arc(from.heading, to.heading);
+            out.separation = from.separation + f * (to.separation - from.separation);
+            return true;
+        }
         const std::size_t n = guides_[k]->descent(from, chain_.data(), chain_.size());
         // The farthest pose of the guide's path that no robot is more than a step away from.
         for (std::size_t i = n; i-- > 0;)
@@ -424,8 +482,12 @@ namespace twinmcs
         if (bridgeIterations_ == 0 || (view_ && view_->timed()) || ptc)
             return false;
         ++bridges_;
+        // Where a guide does not reach its pair the goal is most likely sealed off (the bridge only covers what
+        // is finer than the lattice): a tenth of the budget, so that such a run ends promptly.
+        const unsigned int budget =
+            guides_.empty() || guidedEverywhere(current) ? bridgeIterations_ : std::max(1u, bridgeIterations_ / 10);
         std::vector<ompl::base::State *> states;
-        if (!recovery_->bridge(current, pdef_->getGoal(), ptc, bridgeIterations_, states))
+        if (!recovery_->bridge(current, pdef_->getGoal(), ptc, budget, states))
             return false;
         for (ompl::base::State *state : states)
         {
@@ -453,6 +515,7 @@ namespace twinmcs
                 arrived_[k] = (c[0] - g[0]).norm() <= s && (c[1] - g[1]).norm() <= s;
                 fixed_[k] = arrived_[k];
                 fixedPoses_[k] = goalPoses_[k];
+                chooseCarrot(k, current, poses);
                 fromCost_[k] = guideCost(k, poses[k]);
                 PairPose along;
                 const bool guided = guideHabitat_ && !arrived_[k] && guideHabitat(k, poses[k], along);

@@ -35,7 +35,7 @@ namespace
     const PairGuideOptions kCoarse(10.0, 4);
 }  // namespace
 
-BOOST_AUTO_TEST_CASE(open_world_costs_are_octile_travel_plus_quarter_turns)
+BOOST_AUTO_TEST_CASE(open_world_costs_are_the_travel_along_the_axes_and_near_it_elsewhere)
 {
     const CollisionWorld w = world({});
     const PairGuide guide(w, pose(105.0, 105.0, 0.0), kCoarse);
@@ -44,15 +44,34 @@ BOOST_AUTO_TEST_CASE(open_world_costs_are_octile_travel_plus_quarter_turns)
     BOOST_TEST(guide.costToGo(pose(105.0, 105.0, 0.0)) == 0.0, boost::test_tools::tolerance(1e-9));
     const auto tol = boost::test_tools::tolerance(1e-4);
     BOOST_TEST(guide.costToGo(pose(135.0, 105.0, 0.0)) == 30.0, tol);
-    BOOST_TEST(guide.costToGo(pose(135.0, 125.0, 0.0)) == 20.0 * std::sqrt(2.0) + 10.0, tol);
+    // Off the axes first-order fast marching over-estimates the Euclidean distance, most near the goal.
+    const double diagonal = std::hypot(30.0, 20.0);
+    BOOST_TEST(guide.costToGo(pose(135.0, 125.0, 0.0)) >= diagonal);
+    BOOST_TEST(guide.costToGo(pose(135.0, 125.0, 0.0)) <= 1.1 * diagonal);
     BOOST_TEST(guide.costToGo(pose(105.0, 105.0, 0.5 * kPi)) == kQuarter, tol);
     BOOST_TEST(guide.costToGo(pose(105.0, 105.0, kPi)) == 2.0 * kQuarter, tol);
     BOOST_TEST(guide.costToGo(pose(105.0, 105.0, -0.5 * kPi)) == kQuarter, tol);
-    BOOST_TEST(guide.costToGo(pose(125.0, 85.0, kPi)) == 20.0 * std::sqrt(2.0) + 2.0 * kQuarter, tol);
+    // Travel and turn together: the Euclidean distance in (x, y, (separation / 2) heading).
+    const double mixed = std::hypot(20.0 * std::sqrt(2.0), 2.0 * kQuarter);
+    BOOST_TEST(guide.costToGo(pose(125.0, 85.0, kPi)) >= mixed);
+    BOOST_TEST(guide.costToGo(pose(125.0, 85.0, kPi)) <= 1.2 * mixed);
     // Between cells: the nearest cell's cost plus the travel to it.
     BOOST_TEST(guide.costToGo(pose(108.0, 105.0, 0.0)) == 3.0, tol);
     BOOST_TEST(guide.reachedCount() > 0u);
     BOOST_TEST(guide.memoryBytes() >= guide.cellCount() * 8u);
+}
+
+BOOST_AUTO_TEST_CASE(far_from_the_goal_the_cost_is_nearly_euclidean_in_every_direction)
+{
+    // Unlike Dijkstra on the 8-neighbour grid (octile distances, up to 8 % long at 22.5 degrees).
+    const CollisionWorld w = world({});
+    const PairGuide guide(w, pose(40.0, 40.0, 0.0), PairGuideOptions(2.5, 16));
+    for (const double angle : {0.0, 0.2, 0.3927, 0.6, 0.7854})
+    {
+        const double cost = guide.costToGo(pose(40.0 + 120.0 * std::cos(angle), 40.0 + 120.0 * std::sin(angle), 0.0));
+        BOOST_TEST(cost >= 120.0 - 1e-6, "angle " << angle);
+        BOOST_TEST(cost <= 1.03 * 120.0, "angle " << angle);
+    }
 }
 
 BOOST_AUTO_TEST_CASE(a_wall_makes_the_guide_go_round_it)

@@ -134,15 +134,29 @@ BOOST_AUTO_TEST_CASE(the_same_problem_gives_the_same_path_whatever_the_seed)
     BOOST_TEST((coarse != first));
 }
 
-BOOST_AUTO_TEST_CASE(concave_trap_stops_short_after_waiting)
+BOOST_AUTO_TEST_CASE(concave_trap_stops_short_after_waiting_in_the_papers_reading)
 {
     const ScenarioSetup setup(loadScenario("scenarios/concave-trap.yaml"));
     auto planner = std::make_shared<ShortestDistancePlanner>(setup.spaceInformation());
+    planner->setGoalTerm("straight");
+    planner->setRecovery("none");
     planner->setProblemDefinition(setup.makeProblemDefinition());
     const ob::PlannerStatus status = planner->solve(20.0);
     BOOST_TEST((status == ob::PlannerStatus::APPROXIMATE_SOLUTION || status == ob::PlannerStatus::TIMEOUT),
                status.asString());
     BOOST_TEST(planner->getStepCount() <= planner->getMaxSteps());
+}
+
+BOOST_AUTO_TEST_CASE(concave_trap_is_left_when_guided)
+{
+    const ScenarioSetup setup(loadScenario("scenarios/concave-trap.yaml"));
+    auto planner = std::make_shared<ShortestDistancePlanner>(setup.spaceInformation());
+    const ob::ProblemDefinitionPtr pdef = setup.makeProblemDefinition();
+    planner->setProblemDefinition(pdef);
+    BOOST_TEST_REQUIRE(planner->solve(20.0) == ob::PlannerStatus::EXACT_SOLUTION);
+    const auto path = pdef->getSolutionPath()->as<og::PathGeometric>();
+    for (std::size_t i = 1; i < path->getStateCount(); ++i)
+        BOOST_TEST(setup.spaceInformation()->checkMotion(path->getState(i - 1), path->getState(i)), "segment " << i);
 }
 
 BOOST_AUTO_TEST_CASE(out_of_range_parameters_throw_naming_parameter_and_value)

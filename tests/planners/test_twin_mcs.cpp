@@ -97,7 +97,7 @@ BOOST_AUTO_TEST_CASE(open_world_arrives_straight_in_the_fewest_steps)
     BOOST_TEST(data.numVertices() > static_cast<unsigned int>(steps));
     BOOST_TEST(data.numGoalVertices() == 1u);
     const auto &progress = planner->getPlannerProgressProperties();
-    BOOST_TEST(progress.size() == 5u);
+    BOOST_TEST(progress.size() == 9u);
     BOOST_TEST_REQUIRE(progress.count("fitness evaluations per step REAL") == 1u);
     const double perStep = std::stod(progress.at("fitness evaluations per step REAL")());
     BOOST_TEST(perStep > 0.0);
@@ -182,13 +182,16 @@ BOOST_AUTO_TEST_CASE(same_seed_same_path_in_separate_processes)
     }
 }
 
-BOOST_AUTO_TEST_CASE(concave_trap_with_a_small_time_limit_stops_short)
+BOOST_AUTO_TEST_CASE(concave_trap_with_a_small_time_limit_stops_short_in_the_papers_reading)
 {
     const ScenarioSetup setup(loadScenario("scenarios/concave-trap.yaml"));
     for (int which = 0; which < 2; ++which)
     {
         ob::PlannerPtr planner = which == 0 ? ob::PlannerPtr(std::make_shared<TwinMCS>(setup.spaceInformation()))
                                             : ob::PlannerPtr(std::make_shared<CuckooSearchPlanner>(setup.spaceInformation()));
+        BOOST_TEST_REQUIRE(planner->params().setParam("goal_term", "straight"));
+        BOOST_TEST_REQUIRE(planner->params().setParam("habitat", "goal"));
+        BOOST_TEST_REQUIRE(planner->params().setParam("recovery", "none"));
         planner->setProblemDefinition(setup.makeProblemDefinition());
         const ob::PlannerStatus status = planner->solve(0.3);
         BOOST_TEST((status == ob::PlannerStatus::TIMEOUT || status == ob::PlannerStatus::APPROXIMATE_SOLUTION),

@@ -20,13 +20,13 @@ namespace twinmcs
         /**
          * @param resolution the lattice's spacing in x and y, px; 0 chooses it: the finest spacing, not below
          *        kMinResolution, whose lattice has at most maxCells cells.
-         * @param headings heading bins over the full turn, >= 4.
+         * @param headings heading bins over the full turn, a multiple of 4.
          * @param maxCells the most cells (x, y and heading) the lattice may have, >= 1000; bounds the memory
          *        (8 bytes a cell) and the build time.
          * @param safetyMargin the clearance (px) at or below which a pose is invalid, as the validity checker's.
          * @throws ModelError naming the option and the value when one is out of range.
          */
-        PairGuideOptions(double resolution = 0.0, unsigned int headings = 32, std::size_t maxCells = 1u << 20,
+        PairGuideOptions(double resolution = 0.0, unsigned int headings = 32, std::size_t maxCells = 1u << 19,
                          double safetyMargin = 1e-3);
 
         double resolution() const { return resolution_; }
@@ -58,8 +58,9 @@ namespace twinmcs
      * "Numerical potential field techniques for robot path planning", 1992, on a configuration-space grid with
      * orientation; the wavefront expansion as in Barraquand & Latombe's Randomized Path Planner, 1991). A
      * lattice pose is valid when its exact clearance from the static obstacles and the bounds exceeds the
-     * safety margin; an edge between neighbours (26 per cell: one cell in x and y, one heading bin) is used
-     * only when the clearances c_a and c_b of its ends satisfy c_a + c_b > D + 2 margin, where D bounds how far
+     * safety margin; an edge between neighbours
+     * (10 per cell: the 8 neighbours in x and y at the same heading, and one heading bin either way in
+     * place) is used only when the clearances c_a and c_b of its ends satisfy c_a + c_b > D + 2 margin, where D bounds how far
      * any point of the pair moves along the edge (|dc| + reach |dheading|, the StickPairStateSpace distance):
      * then no point comes closer than (c_a + c_b - D) / 2 > margin at any instant, so every lattice edge is a
      * certified motion, exactly as the CertifiedMotionValidator would certify it. The goal is joined to the
@@ -105,7 +106,7 @@ namespace twinmcs
         /** Heading bins over the full turn. */
         unsigned int headings() const { return headings_; }
         /** Lattice cells (x, y, heading). */
-        std::size_t cellCount() const { return cost_.size(); }
+        std::size_t cellCount() const { return nodes_.size(); }
         /** Cells reached from the goal. */
         std::size_t reachedCount() const { return reached_; }
         /** Wall-clock time of the construction, s. */
@@ -128,7 +129,22 @@ namespace twinmcs
         };
         static constexpr std::size_t kNoCell = static_cast<std::size_t>(-1);
 
-        std::size_t index(std::size_t ix, std::size_t iy, std::size_t k) const { return (iy * nx_ + ix) * headings_ + k; }
+        /** A cell's cost-to-go (px, infinity until reached) and clearance (px, NaN until computed), side by side. */
+        struct Node
+        {
+            float cost;
+            float clearance;
+        };
+
+        // Cells heading-major, x fastest: the 8 neighbours in x and y, most of Dijkstra's edges, lie close.
+        std::size_t index(std::size_t ix, std::size_t iy, std::size_t k) const { return (k * ny_ + iy) * nx_ + ix; }
+        void decode(std::size_t cell, long &ix, long &iy, std::size_t &k) const
+        {
+            ix = static_cast<long>(cell % nx_);
+            const std::size_t rest = cell / nx_;
+            iy = static_cast<long>(rest % ny_);
+            k = rest / ny_;
+        }
         PairPose poseOf(std::size_t cell) const;
         /** The cell near `pose` with the least cost-to-go plus travel, or npos. */
         std::size_t bestCellNear(const PairPose &pose, double &value) const;
@@ -136,7 +152,7 @@ namespace twinmcs
         /** True if the edge between cells a and b, whose sweep is `sweep` px, is certified by their clearances. */
         bool edgeCertified(std::size_t a, std::size_t b, double sweep) const
         {
-            return static_cast<double>(clearance_[a]) + clearance_[b] > sweep + 2.0 * margin_;
+            return static_cast<double>(nodes_[a].clearance) + nodes_[b].clearance > sweep + 2.0 * margin_;
         }
 
         PairPose goal_;
@@ -148,11 +164,10 @@ namespace twinmcs
         double y0_{0.0};
         double reach_{0.0};
         double margin_{0.0};
-        std::array<Offset, 26> offsets_{};
+        std::array<Offset, 10> offsets_{};
         /** The cells joined to the goal directly, sorted. */
         std::vector<std::size_t> seeds_;
-        std::vector<float> cost_;
-        std::vector<float> clearance_;
+        std::vector<Node> nodes_;
         std::size_t reached_{0};
         double buildSeconds_{0.0};
         std::size_t memoryBytes_{0};

@@ -157,7 +157,8 @@ namespace twinmcs
          * cost-to-go (or max_stalls waits in a row), the pairs follow their guides for recovery_steps steps
          * (twice as many each time it happens again), then the search resumes; where the guides cannot move
          * them, a certified RRT-Connect bridge of at most bridge_iterations iterations joins the current state
-         * to the goal, and the run ends when that fails too. "none": the paper's: the run ends after
+         * to the goal, and the run ends when that fails too (the bridge is deterministic: its budget
+         * counts iterations). "none": the paper's: the run ends after
          * max_stalls waits in a row. @throws ompl::Exception naming recovery and the value otherwise.
          */
         void setRecovery(const std::string &recovery);
@@ -173,7 +174,10 @@ namespace twinmcs
         /** Default 10. */
         unsigned int getRecoverySteps() const { return recoverySteps_; }
 
-        /** RRT-Connect iterations a bridge may take (0: no bridge); default 20000. */
+        /**
+         * RRT-Connect iterations a bridge may take (0: no bridge); a tenth of them where a pair's guide does not
+         * reach it (the goal is then most likely sealed off). Default 100000.
+         */
         void setBridgeIterations(unsigned int iterations) { bridgeIterations_ = iterations; }
         unsigned int getBridgeIterations() const { return bridgeIterations_; }
 
@@ -183,12 +187,12 @@ namespace twinmcs
          */
         void setGuideResolution(double resolution);
         double getGuideResolution() const { return guideOptions_.resolution(); }
-        /** The guide's heading bins. @throws ompl::Exception naming guide_headings unless >= 4. Default 32. */
+        /** The guide's heading bins. @throws ompl::Exception naming guide_headings unless a multiple of 4. Default 32. */
         void setGuideHeadings(unsigned int headings);
         unsigned int getGuideHeadings() const { return guideOptions_.headings(); }
         /**
          * The most lattice cells of one pair's guide (8 bytes each). @throws ompl::Exception naming guide_cells
-         * unless >= 1000. Default 1048576.
+         * unless >= 1000. Default 524288.
          */
         void setGuideCells(unsigned int cells);
         unsigned int getGuideCells() const { return static_cast<unsigned int>(guideOptions_.maxCells()); }
@@ -309,6 +313,12 @@ namespace twinmcs
         double progress(const ompl::base::State *state) const;
         /** True if every pair not yet within a step of its goal has a guide that reaches it from `state`. */
         bool guidedEverywhere(const ompl::base::State *state) const;
+        /**
+         * Pair k's carrot for this step (goal_term = guide): the farthest pose along its guide's path that a
+         * straight certified motion from `current` reaches (the other pairs where they are); its goal term is
+         * then the travel to the carrot plus the carrot's cost-to-go, which is straight where the world is open.
+         */
+        void chooseCarrot(std::size_t k, const ompl::base::State *current, const PairStateView::Poses &poses);
         /** Pair k's pose one step along its guide from `from` into `out`; false if it has no guide there. */
         bool guideHabitat(std::size_t k, const PairPose &from, PairPose &out) const;
         /** An RRT-Connect bridge from `current` to the goal; on success its states are appended to the path. */
@@ -334,7 +344,7 @@ namespace twinmcs
         bool recover_{true};
         unsigned int stuckSteps_{8};
         unsigned int recoverySteps_{10};
-        unsigned int bridgeIterations_{20000};
+        unsigned int bridgeIterations_{100000};
         PairGuideOptions guideOptions_{};
         unsigned int candidateSamples_{8};
         unsigned int evaluationsPerStep_{0};
@@ -366,6 +376,13 @@ namespace twinmcs
         std::array<double, PairStateView::kMaxPairs> fromCost_{};
         std::unique_ptr<StepRecovery> recovery_;
         mutable std::vector<PairPose> chain_;
+        /** Lattice poses of the guide's path that a carrot is looked for along. */
+        static constexpr std::size_t kCarrotHorizon = 256;
+        std::vector<PairPose> carrotChain_;
+        std::array<PairPose, PairStateView::kMaxPairs> carrot_{};
+        std::array<double, PairStateView::kMaxPairs> carrotCost_{};
+        std::array<bool, PairStateView::kMaxPairs> hasCarrot_{};
+        ompl::base::State *probe_{nullptr};
 
         // The path and the sampled candidates (owned).
         std::vector<ompl::base::State *> path_;
