@@ -822,6 +822,7 @@ namespace twinmcs
         unsigned int sinceProgress = 0;
         unsigned int recoveryLeft = 0;
         unsigned int stretch = recoverySteps_;
+        unsigned int failedBridges = 0;
         unsigned int stallsInRow = 0;
         while (!exact_ && !ptc && steps_ < maxSteps_)
         {
@@ -907,7 +908,13 @@ namespace twinmcs
                 continue;
             }
             if (!bridgeToGoal(path_.back(), ptc))
-                break;
+            {
+                // Where the guides say the goal is reachable, the search resumes and may bridge again later
+                // from elsewhere (kBridgeAttempts in all); otherwise the run ends.
+                if (ptc || !guidedEverywhere(path_.back()) || ++failedBridges >= kBridgeAttempts)
+                    break;
+                continue;
+            }
             exact_ = true;
             bestIndex = path_.size() - 1;
             goal.isSatisfied(path_.back(), &bestDistance);

@@ -376,6 +376,8 @@ namespace twinmcs
         std::array<double, PairStateView::kMaxPairs> fromCost_{};
         std::unique_ptr<StepRecovery> recovery_;
         mutable std::vector<PairPose> chain_;
+        /** Bridges a run may try where the guides reach every pair. */
+        static constexpr unsigned int kBridgeAttempts = 3;
         /** Lattice poses of the guide's path that a carrot is looked for along. */
         static constexpr std::size_t kCarrotHorizon = 256;
         std::vector<PairPose> carrotChain_;
