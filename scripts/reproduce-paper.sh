@@ -4,7 +4,8 @@
 # scenarios, and every planner that supports moving obstacles on the four dynamic ones, seeds 1..SEEDS, with
 # `twinmcs bench`. The reports, run tables, OMPL benchmark logs and figures go to docs/results/static and
 # docs/results/dynamic (the per-run plans and logs stay in build/reproduce/). docs/results.md is written
-# from them by hand.
+# from them by hand. The step-wise planners run in the paper's reading (goal_term=straight habitat=goal
+# recovery=none); scripts/bench-guided.sh measures them guided.
 #   bash scripts/reproduce-paper.sh [SEEDS=20] [TIME_LIMIT_S=5] [JOBS=nproc]   (after scripts/build.sh)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -19,13 +20,19 @@ work="$root/build/reproduce"
 rm -rf "$work"
 mkdir -p "$work" docs/results
 started=$(date +%s)
+# The step-wise planners in the paper's reading (straight-line goal term and habitat, no recovery): the
+# defaults guide them (docs/algorithms.md), which is beyond the paper.
+paper=()
+for planner in twin-mcs cs icfa abco sda; do
+  paper+=(--param "$planner:goal_term=straight" --param "$planner:habitat=goal" --param "$planner:recovery=none")
+done
 run() {  # run NAME PLANNERS SCENARIO...
   local name="$1" planners="$2"
   shift 2
   local t0
   t0=$(date +%s)
   "$cli" bench --scenarios "$@" --planners "$planners" --seeds "$seeds" --time-limit "$limit" --jobs "$jobs" \
-    --out "$work/$name"
+    "${paper[@]}" --out "$work/$name"
   echo "$name: $(( $(date +%s) - t0 )) s" >> "$work/durations.txt"
   rm -rf "docs/results/$name"
   mkdir -p "docs/results/$name"

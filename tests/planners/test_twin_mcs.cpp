@@ -274,3 +274,22 @@ BOOST_AUTO_TEST_CASE(plans_in_a_plain_real_vector_space_with_a_goal_region)
     BOOST_TEST(ss.getSolutionPath().check());
     BOOST_TEST(planner->getStepCount() > 0u);
 }
+
+BOOST_AUTO_TEST_CASE(guided_from_a_users_simple_setup_leaves_the_trap)
+{
+    // An OMPL user's own SimpleSetup over our pair space, checker and certified validator: the guide is built
+    // from them (no scenario planner involved), and the trap the paper's reading cannot leave is left.
+    const ScenarioSetup setup(loadScenario("scenarios/concave-trap.yaml"));
+    ompl::geometric::SimpleSetup ss(setup.spaceInformation());
+    ss.setStartAndGoalStates(setup.startState(), setup.goalState(), setup.scenario().goalTolerance());
+    auto planner = std::make_shared<TwinMCS>(ss.getSpaceInformation());
+    ss.setPlanner(planner);
+    BOOST_TEST_REQUIRE((ss.solve(30.0) == ob::PlannerStatus::EXACT_SOLUTION));
+    BOOST_TEST(planner->getGuideBytes() > 0u);
+    const auto &path = ss.getSolutionPath();
+    for (std::size_t i = 1; i < path.getStateCount(); ++i)
+        BOOST_TEST(ss.getSpaceInformation()->checkMotion(path.getState(i - 1), path.getState(i)), "segment " << i);
+    // Solving again after clear() takes the guide from GuideCache and again reaches the goal.
+    ss.clear();
+    BOOST_TEST((ss.solve(30.0) == ob::PlannerStatus::EXACT_SOLUTION));
+}

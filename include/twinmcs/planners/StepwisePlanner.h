@@ -51,10 +51,16 @@ namespace twinmcs
      * toward its goal).
      *
      * When the goal is within one step and the direct motion is valid it is taken (exact solution). A step
-     * with no feasible candidate is a wait (it counts as a step); after max_stalls consecutive waits, after
-     * max_steps steps, or when the termination condition fires (also polled inside the optimiser), the
-     * path to the state closest to the goal is returned as an approximate solution (TIMEOUT if the planner
-     * never got closer than the start).
+     * with no feasible candidate is a wait (it counts as a step). By default the search is guided
+     * (docs/algorithms.md, "Beyond the paper"): each pair's goal term is its cost-to-go over the poses it can
+     * take (PairGuide, built once per problem and shared through GuideCache) measured through a "carrot", the
+     * farthest pose of the guide's path that a straight certified motion reaches; a stuck search (no new
+     * least cost-to-go for stuck_steps steps, or max_stalls waits in a row) follows the guides for a stretch
+     * (StepRecovery), and where they cannot help a certified RRT-Connect bridge joins it to the goal. In the
+     * paper's reading (goal_term = straight, habitat = goal, recovery = none), after max_stalls consecutive
+     * waits, after max_steps steps, or when the termination condition fires (also polled inside the
+     * optimiser), the path to the state closest to the goal is returned as an approximate solution (TIMEOUT
+     * if the planner never got closer than the start); so it is too when the recovery fails.
      *
      * Among moving obstacles (a SpaceTimePairStateSpace over the pairs, as ScenarioSetup builds for such
      * scenarios) every step also advances the time by step_size / max_speed (longer if the speed limit needs

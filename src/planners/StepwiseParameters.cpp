@@ -1,0 +1,174 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// StepwisePlanner: the framework's parameters (declared with their ranges) and progress properties, and their
+// validating setters.
+#include <twinmcs/planners/StepwisePlanner.h>
+#include <twinmcs/planners/StepRecovery.h>
+
+#include <ompl/util/Exception.h>
+
+#include <cmath>
+#include <string>
+
+namespace twinmcs
+{
+    void StepwisePlanner::declareFramework()
+    {
+        specs_.approximateSolutions = true;
+        specs_.optimizingPaths = false;
+        specs_.directed = true;
+        specs_.multithreaded = false;
+        specs_.canReportIntermediateSolutions = false;
+
+        declareParam<double>("step_size", this, &StepwisePlanner::setStepSize, &StepwisePlanner::getStepSize,
+                             "0.1:0.1:1000.");
+        declareParam<unsigned int>("max_stalls", this, &StepwisePlanner::setMaxStalls, &StepwisePlanner::getMaxStalls,
+                                   "1:1:1000");
+        declareParam<unsigned int>("max_steps", this, &StepwisePlanner::setMaxSteps, &StepwisePlanner::getMaxSteps,
+                                   "1:1:100000");
+        declareParam<bool>("project_separation", this, &StepwisePlanner::setProjectSeparation,
+                           &StepwisePlanner::getProjectSeparation, "0,1");
+        declareParam<bool>("full_step", this, &StepwisePlanner::setFullStep, &StepwisePlanner::getFullStep, "0,1");
+        declareParam<std::string>("stepping", this, &StepwisePlanner::setStepping, &StepwisePlanner::getStepping,
+                                  "joint,prioritised");
+        declareParam<std::string>("habitat", this, &StepwisePlanner::setHabitat, &StepwisePlanner::getHabitat,
+                                  "guide,goal,current");
+        declareParam<std::string>("goal_term", this, &StepwisePlanner::setGoalTerm, &StepwisePlanner::getGoalTerm,
+                                  "guide,straight");
+        declareParam<std::string>("recovery", this, &StepwisePlanner::setRecovery, &StepwisePlanner::getRecovery,
+                                  "guide,none");
+        declareParam<unsigned int>("stuck_steps", this, &StepwisePlanner::setStuckSteps,
+                                   &StepwisePlanner::getStuckSteps, "1:1:1000");
+        declareParam<unsigned int>("recovery_steps", this, &StepwisePlanner::setRecoverySteps,
+                                   &StepwisePlanner::getRecoverySteps, "1:1:1000");
+        declareParam<unsigned int>("bridge_iterations", this, &StepwisePlanner::setBridgeIterations,
+                                   &StepwisePlanner::getBridgeIterations, "0:1000:10000000");
+        declareParam<double>("guide_resolution", this, &StepwisePlanner::setGuideResolution,
+                             &StepwisePlanner::getGuideResolution, "0.:0.5:100.");
+        declareParam<unsigned int>("guide_headings", this, &StepwisePlanner::setGuideHeadings,
+                                   &StepwisePlanner::getGuideHeadings, "4:4:360");
+        declareParam<unsigned int>("guide_cells", this, &StepwisePlanner::setGuideCells,
+                                   &StepwisePlanner::getGuideCells, "1000:1000:100000000");
+        declareParam<unsigned int>("evaluations_per_step", this, &StepwisePlanner::setEvaluationsPerStep,
+                                   &StepwisePlanner::getEvaluationsPerStep, "0:1:1000000");
+        declareParam<unsigned int>("candidate_samples", this, &StepwisePlanner::setCandidateSamples,
+                                   &StepwisePlanner::getCandidateSamples, "0:1:1000");
+        declareParam<double>("goal_weight", this, &StepwisePlanner::setGoalWeight, &StepwisePlanner::getGoalWeight,
+                             "0.:0.1:10.");
+        declareParam<double>("stick_weight", this, &StepwisePlanner::setStickWeight, &StepwisePlanner::getStickWeight,
+                             "0.:0.1:10.");
+        declareParam<double>("obstacle_weight", this, &StepwisePlanner::setObstacleWeight,
+                             &StepwisePlanner::getObstacleWeight, "0.:0.1:10.");
+        declareParam<double>("clearance_threshold", this, &StepwisePlanner::setClearanceThreshold,
+                             &StepwisePlanner::getClearanceThreshold, "0.1:0.1:100.");
+        declareParam<double>("collision_penalty", this, &StepwisePlanner::setCollisionPenalty,
+                             &StepwisePlanner::getCollisionPenalty, "1.:1.:1e9");
+
+        addPlannerProgressProperty("steps INTEGER", [this] { return std::to_string(steps_.load()); });
+        addPlannerProgressProperty("fitness evaluations INTEGER",
+                                   [this] { return std::to_string(evaluations_.load()); });
+        addPlannerProgressProperty("fitness evaluations per step REAL", [this] {
+            const unsigned long steps = steps_.load();
+            return std::to_string(steps == 0 ? 0.0 : static_cast<double>(evaluations_.load()) / steps);
+        });
+        addPlannerProgressProperty("stalls INTEGER", [this] { return std::to_string(stalls_.load()); });
+        addPlannerProgressProperty("best distance to goal REAL",
+                                   [this] { return std::to_string(bestDistance_.load()); });
+        addPlannerProgressProperty("recoveries INTEGER", [this] { return std::to_string(recoveries_.load()); });
+        addPlannerProgressProperty("bridges INTEGER", [this] { return std::to_string(bridges_.load()); });
+        addPlannerProgressProperty("guide time REAL", [this] { return std::to_string(guideSeconds_.load()); });
+        addPlannerProgressProperty("guide memory bytes INTEGER",
+                                   [this] { return std::to_string(guideBytes_.load()); });
+    }
+
+    StepwisePlanner::~StepwisePlanner()
+    {
+        freeMemory();
+    }
+
+    void StepwisePlanner::setStepSize(double step)
+    {
+        if (!std::isfinite(step) || step <= 0.0)
+            throw ompl::Exception(getName(), "step_size must be finite and > 0, got " + std::to_string(step));
+        stepSize_ = step;
+    }
+
+    void StepwisePlanner::setMaxStalls(unsigned int stalls)
+    {
+        if (stalls < 1)
+            throw ompl::Exception(getName(), "max_stalls must be >= 1, got " + std::to_string(stalls));
+        maxStalls_ = stalls;
+    }
+
+    void StepwisePlanner::setMaxSteps(unsigned int steps)
+    {
+        if (steps < 1)
+            throw ompl::Exception(getName(), "max_steps must be >= 1, got " + std::to_string(steps));
+        maxSteps_ = steps;
+    }
+
+    void StepwisePlanner::setHabitat(const std::string &habitat)
+    {
+        if (habitat != "guide" && habitat != "goal" && habitat != "current")
+            throw ompl::Exception(getName(), "habitat must be guide, goal or current, got '" + habitat + "'");
+        guideHabitat_ = habitat == "guide";
+        goalHabitat_ = habitat != "current";
+    }
+
+    void StepwisePlanner::setGoalTerm(const std::string &term)
+    {
+        if (term != "guide" && term != "straight")
+            throw ompl::Exception(getName(), "goal_term must be guide or straight, got '" + term + "'");
+        guidedGoal_ = term == "guide";
+    }
+
+    void StepwisePlanner::setRecovery(const std::string &recovery)
+    {
+        if (recovery != "guide" && recovery != "none")
+            throw ompl::Exception(getName(), "recovery must be guide or none, got '" + recovery + "'");
+        recover_ = recovery == "guide";
+    }
+
+    void StepwisePlanner::setStuckSteps(unsigned int steps)
+    {
+        if (steps < 1)
+            throw ompl::Exception(getName(), "stuck_steps must be >= 1, got " + std::to_string(steps));
+        stuckSteps_ = steps;
+    }
+
+    void StepwisePlanner::setRecoverySteps(unsigned int steps)
+    {
+        if (steps < 1)
+            throw ompl::Exception(getName(), "recovery_steps must be >= 1, got " + std::to_string(steps));
+        recoverySteps_ = steps;
+    }
+
+    void StepwisePlanner::setGuideResolution(double resolution)
+    {
+        if (!std::isfinite(resolution) || resolution < 0.0)
+            throw ompl::Exception(getName(), "guide_resolution must be finite and >= 0 px, got " + std::to_string(resolution));
+        guideOptions_ = PairGuideOptions(resolution, guideOptions_.headings(), guideOptions_.maxCells());
+    }
+
+    void StepwisePlanner::setGuideHeadings(unsigned int headings)
+    {
+        if (headings < 4 || headings % 4 != 0)
+            throw ompl::Exception(getName(), "guide_headings must be a multiple of 4 and >= 4, got " +
+                                                 std::to_string(headings));
+        guideOptions_ = PairGuideOptions(guideOptions_.resolution(), headings, guideOptions_.maxCells());
+    }
+
+    void StepwisePlanner::setGuideCells(unsigned int cells)
+    {
+        if (cells < 1000)
+            throw ompl::Exception(getName(), "guide_cells must be >= 1000, got " + std::to_string(cells));
+        guideOptions_ = PairGuideOptions(guideOptions_.resolution(), guideOptions_.headings(), cells);
+    }
+
+    void StepwisePlanner::setStepping(const std::string &stepping)
+    {
+        if (stepping != "joint" && stepping != "prioritised")
+            throw ompl::Exception(getName(), "stepping must be joint or prioritised, got '" + stepping + "'");
+        prioritised_ = stepping == "prioritised";
+    }
+
+}  // namespace twinmcs
