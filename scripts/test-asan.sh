@@ -33,5 +33,7 @@ export CXX=clang++ CXXFLAGS="$sanitizers" LDFLAGS="$sanitizers"
 # Every test runs. `twinmcs bench` children cannot start under its address-space limit (ASan reserves
 # terabytes of virtual memory for its shadow), so a sanitized bench gives them ASan's hard_rss_limit_mb instead.
 cd "$build"
-ctest --output-on-failure -j"${TWINMCS_TEST_JOBS:-$(nproc)}"
+# The sweep of every step-wise planner over the generated worlds ("long") is left out; its Twin-MCS share
+# ("sanitizer") runs here instead.
+ctest --output-on-failure -j"${TWINMCS_TEST_JOBS:-$(nproc)}" -LE long
 echo "test-asan: build ${TWINMCS_BUILD_JOBS:-$(nproc)} jobs $((built - start)) s, ctest $((SECONDS - built)) s"

@@ -8,6 +8,7 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 bash "$root/scripts/install-deps.sh"
 bash "$root/scripts/build.sh"
 cd "$root/build"
-ctest --output-on-failure -j"$(nproc)"
+# The Twin-MCS share of the guided-worlds sweep ("sanitizer") is for the sanitizer suite: the sweep itself runs here.
+ctest --output-on-failure -j"$(nproc)" -LE sanitizer
 bash "$root/scripts/test-asan.sh"
 bash "$root/scripts/fuzz.sh" "${TWINMCS_FUZZ_RUNS:-20000}"

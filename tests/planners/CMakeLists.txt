@@ -14,9 +14,13 @@ twinmcs_add_test(test_planners_static_plans_unchanged SOURCES test_static_plans_
   LIBS twinmcs_planners twinmcs_io)
 twinmcs_add_test(test_planners_termination SOURCES test_termination.cpp LIBS twinmcs_planners twinmcs_io)
 set_tests_properties(test_planners_termination PROPERTIES TIMEOUT 300)
-# One executable, three CTest tests, so that they run side by side.
+# One executable, three CTest tests: the sweep over every step-wise planner in two (side by side; "long", left
+# out of the sanitizer suite) and Twin-MCS alone on every world ("sanitizer", that suite's share).
 twinmcs_add_test(test_planners_guided_worlds SOURCES test_guided_worlds.cpp LIBS twinmcs_planners twinmcs_io
   ARGS --run_test=one_pair_worlds)
 twinmcs_add_test_run(test_planners_guided_two_pair_worlds test_planners_guided_worlds
   ARGS --run_test=two_pair_worlds --run_test=sealed_goal_ends_promptly)
-set_tests_properties(test_planners_guided_worlds test_planners_guided_two_pair_worlds PROPERTIES TIMEOUT 900 COST 80)
+twinmcs_add_test_run(test_planners_guided_twin_mcs test_planners_guided_worlds ARGS --run_test=twin_mcs_on_every_world)
+set_tests_properties(test_planners_guided_worlds test_planners_guided_two_pair_worlds PROPERTIES TIMEOUT 900 COST 80
+  LABELS long)
+set_tests_properties(test_planners_guided_twin_mcs PROPERTIES TIMEOUT 900 COST 80 LABELS sanitizer)

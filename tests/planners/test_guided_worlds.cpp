@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Every step-wise planner, guided (the default goal term, habitat and recovery), plans every solvable world of
 // scenarios/worlds/ exactly, and PlanValidator (the independent checker behind `twinmcs validate`) accepts the
-// plan; on the sealed goal each one ends with an approximate solution or a timeout, after few steps.
+// plan; on the sealed goal each one ends with an approximate solution or a timeout, after few steps. The
+// sweep over all planners is labelled "long" and left out of the sanitizer suite, which runs
+// twin_mcs_on_every_world instead (labelled "sanitizer", and left out of the normal suite).
 #define BOOST_TEST_MODULE guided_worlds
 #include <boost/test/unit_test.hpp>
 
@@ -37,15 +39,19 @@ namespace
     const Seeded seeded;
 
     const std::vector<std::string> kPlanners = {"twin-mcs", "cs", "icfa", "abco", "sda"};
+    const std::vector<std::string> kOnePairWorlds = {
+        "field-50-q1",  "field-50-q2",  "field-50-q3", "field-75-q1", "field-75-q2", "field-75-q3",  "field-100-q1",
+        "field-100-q2", "field-100-q3", "cup-1pair",   "utrap-1pair", "maze-44",     "door-narrow"};
+    const std::vector<std::string> kTwoPairWorlds = {"cup-2pairs", "utrap-2pairs", "door-swap-2pairs", "parked-2pairs"};
 
-    /** Plans `world` with every step-wise planner; exact plans are validated, the statuses returned. */
-    void planEveryStepwise(const std::string &world, bool solvable)
+    /** Plans `world` with `planners`; exact plans are validated. */
+    void planWith(const std::vector<std::string> &planners, const std::string &world, bool solvable)
     {
         const std::string file = "scenarios/worlds/" + world + ".yaml";
         // One setup for all planners: they share its world, so the guides are built once (GuideCache).
         const ScenarioSetup setup(loadScenario(file));
         const PlanValidator validator(setup.scenario());
-        for (const std::string &name : kPlanners)
+        for (const std::string &name : planners)
         {
             const std::string what = name + " on " + world;
             const ob::PlannerPtr planner = PlannerRegistry::builtIn().find(name).make(setup.spaceInformation());
@@ -81,19 +87,28 @@ namespace
 
 BOOST_AUTO_TEST_CASE(one_pair_worlds)
 {
-    for (const std::string world : {"field-50-q1", "field-50-q2", "field-50-q3", "field-75-q1", "field-75-q2",
-                                    "field-75-q3", "field-100-q1", "field-100-q2", "field-100-q3", "cup-1pair",
-                                    "utrap-1pair", "maze-44", "door-narrow"})
-        planEveryStepwise(world, true);
+    for (const std::string &world : kOnePairWorlds)
+        planWith(kPlanners, world, true);
 }
 
 BOOST_AUTO_TEST_CASE(two_pair_worlds)
 {
-    for (const std::string world : {"cup-2pairs", "utrap-2pairs", "door-swap-2pairs", "parked-2pairs"})
-        planEveryStepwise(world, true);
+    for (const std::string &world : kTwoPairWorlds)
+        planWith(kPlanners, world, true);
 }
 
 BOOST_AUTO_TEST_CASE(sealed_goal_ends_promptly)
 {
-    planEveryStepwise("sealed-goal", false);
+    planWith(kPlanners, "sealed-goal", false);
+}
+
+// The sanitizer suite's share of the sweep (scripts/test-asan.sh): Twin-MCS alone on every world, which takes
+// every path of the guide, the carrot, the recovery and the bridge at a fifth of the cost.
+BOOST_AUTO_TEST_CASE(twin_mcs_on_every_world)
+{
+    for (const std::string &world : kOnePairWorlds)
+        planWith({"twin-mcs"}, world, true);
+    for (const std::string &world : kTwoPairWorlds)
+        planWith({"twin-mcs"}, world, true);
+    planWith({"twin-mcs"}, "sealed-goal", false);
 }

@@ -149,10 +149,13 @@ BOOST_AUTO_TEST_CASE(paths_are_certified_and_planner_data_has_candidates)
     BOOST_TEST(empty.numVertices() == 0u);
 }
 
-BOOST_AUTO_TEST_CASE(concave_trap_with_small_budget_stops_short)
+BOOST_AUTO_TEST_CASE(concave_trap_with_small_budget_stops_short_in_the_papers_reading)
 {
     const ScenarioSetup setup(loadScenario("scenarios/concave-trap.yaml"));
     StepwisePlanner planner(setup.spaceInformation(), "Stepwise", std::make_shared<RandomSearch>());
+    planner.setGoalTerm("straight");
+    planner.setHabitat("goal");
+    planner.setRecovery("none");
     ompl::base::PlannerStatus status;
     planWith(setup, planner, 0.5, status);
     BOOST_TEST((status == ompl::base::PlannerStatus::TIMEOUT ||

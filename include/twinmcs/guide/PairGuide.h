@@ -26,7 +26,7 @@ namespace twinmcs
          * @param safetyMargin the clearance (px) at or below which a pose is invalid, as the validity checker's.
          * @throws ModelError naming the option and the value when one is out of range.
          */
-        PairGuideOptions(double resolution = 0.0, unsigned int headings = 32, std::size_t maxCells = 1u << 19,
+        PairGuideOptions(double resolution = 0.0, unsigned int headings = 16, std::size_t maxCells = 1u << 18,
                          double safetyMargin = 1e-3);
 
         double resolution() const { return resolution_; }

@@ -193,12 +193,12 @@ namespace twinmcs
          */
         void setGuideResolution(double resolution);
         double getGuideResolution() const { return guideOptions_.resolution(); }
-        /** The guide's heading bins. @throws ompl::Exception naming guide_headings unless a multiple of 4. Default 32. */
+        /** The guide's heading bins. @throws ompl::Exception naming guide_headings unless a multiple of 4. Default 16. */
         void setGuideHeadings(unsigned int headings);
         unsigned int getGuideHeadings() const { return guideOptions_.headings(); }
         /**
          * The most lattice cells of one pair's guide (8 bytes each). @throws ompl::Exception naming guide_cells
-         * unless >= 1000. Default 524288.
+         * unless >= 1000. Default 262144.
          */
         void setGuideCells(unsigned int cells);
         unsigned int getGuideCells() const { return static_cast<unsigned int>(guideOptions_.maxCells()); }
