@@ -33,7 +33,8 @@ export CXX=clang++ CXXFLAGS="$sanitizers" LDFLAGS="$sanitizers"
 # Every test runs. `twinmcs bench` children cannot start under its address-space limit (ASan reserves
 # terabytes of virtual memory for its shadow), so a sanitized bench gives them ASan's hard_rss_limit_mb instead.
 cd "$build"
-# The sweep of every step-wise planner over the generated worlds ("long") is left out; its Twin-MCS share
-# ("sanitizer") runs here instead.
+# The tests labelled "long" are left out: the sweep of every step-wise planner over the generated worlds (its
+# Twin-MCS share, labelled "sanitizer", runs here instead) and the CLI sweep of every planner over the paper
+# scenarios, whose time limits do not hold under the sanitizers on a loaded machine.
 ctest --output-on-failure -j"${TWINMCS_TEST_JOBS:-$(nproc)}" -LE long
 echo "test-asan: build ${TWINMCS_BUILD_JOBS:-$(nproc)} jobs $((built - start)) s, ctest $((SECONDS - built)) s"
