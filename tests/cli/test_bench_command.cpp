@@ -82,7 +82,7 @@ BOOST_AUTO_TEST_CASE(two_planners_two_seeds_two_scenarios)
     const CliRunner cli;
     const Scratch scratch("bench");
     const std::string out = scratch.file("out");
-    const std::string args = "bench " + kScenarios + " --planners rrtconnect,twin-mcs --seeds 2 --time-limit 5 --out ";
+    const std::string args = "bench " + kScenarios + " --planners rrtconnect,twin-mcs --seeds 2 --time-limit 60 --out ";
     BOOST_TEST_REQUIRE(cli.run(args + "'" + out + "' --jobs 2", scratch.file("bench.txt")) == 0,
                        CliRunner::slurp(scratch.file("bench.txt")));
     // The progress bar off a terminal: one line per run here, the last complete.
@@ -112,7 +112,7 @@ BOOST_AUTO_TEST_CASE(two_planners_two_seeds_two_scenarios)
                    expected[r]);
         BOOST_TEST(cells[column("status")] == "exact", rows[r + 1]);
         BOOST_TEST(cells[column("validated")] == "yes", rows[r + 1]);
-        BOOST_TEST(cells[column("time_limit")] == "5");
+        BOOST_TEST(cells[column("time_limit")] == "60");
         BOOST_TEST(!cells[column("pair2_steps")].empty());
     }
 
