@@ -37,7 +37,8 @@ namespace twinmcs
     }  // namespace
 
     std::shared_ptr<const PairGuide> GuideCache::get(const std::shared_ptr<const CollisionWorld> &world,
-                                                     const PairPose &goal, const PairGuideOptions &options, bool *built)
+                                                     const PairPose &goal, const PairGuideOptions &options, bool *built,
+                                                     const std::function<bool()> &stop)
     {
         Store &s = store();
         {
@@ -56,13 +57,15 @@ namespace twinmcs
             }
         }
         // Built outside the lock: two threads asking for the same new guide may both build it.
-        auto guide = std::make_shared<const PairGuide>(*world, goal, options);
+        auto guide = std::make_shared<const PairGuide>(*world, goal, options, stop);
+        if (built != nullptr)
+            *built = true;
+        if (!guide->complete())
+            return guide;
         std::lock_guard<std::mutex> lock(s.mutex);
         s.entries.push_front({world, world.get(), goal, options, guide});
         while (s.entries.size() > kCapacity)
             s.entries.pop_back();
-        if (built != nullptr)
-            *built = true;
         return guide;
     }
 

@@ -9,6 +9,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <string>
 #include <utility>
@@ -63,11 +64,12 @@ namespace twinmcs
         return std::hypot((b.center - a.center).norm(), turn);
     }
 
-    PairGuide::PairGuide(const CollisionWorld &world, const PairPose &goal, const PairGuideOptions &options)
+    PairGuide::PairGuide(const CollisionWorld &world, const PairPose &goal, const PairGuideOptions &options,
+                         const std::function<bool()> &stop)
       : goal_(goal), headings_(options.headings())
     {
         const auto started = std::chrono::steady_clock::now();
-        build(world, options);
+        build(world, options, stop);
         buildSeconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     }
 
@@ -86,7 +88,8 @@ namespace twinmcs
         return p;
     }
 
-    void PairGuide::build(const CollisionWorld &world, const PairGuideOptions &options)
+    void PairGuide::build(const CollisionWorld &world, const PairGuideOptions &options,
+                          const std::function<bool()> &stop)
     {
         const WorldBounds &b = world.bounds();
         const double area = b.width() * b.height();
@@ -264,9 +267,12 @@ namespace twinmcs
         // A marching update may land in the bucket being settled (its value can exceed the settled one by
         // less than the width): such cells are settled in the same bucket, in a further round.
         std::vector<std::uint32_t> current;
-        for (std::size_t b = 0; pending > 0; ++b)
+        // The stop condition is polled every kPollStride settled cells; a stopped build is incomplete.
+        constexpr std::size_t kPollStride = 4096;
+        std::size_t nextPoll = kPollStride;
+        for (std::size_t b = 0; pending > 0 && complete_; ++b)
         {
-            while (!buckets[b].empty())
+            while (!buckets[b].empty() && complete_)
             {
                 current.clear();
                 current.swap(buckets[b]);
@@ -277,6 +283,11 @@ namespace twinmcs
                         settled[cell] = true;
                         relax(cell);
                     }
+                if (stop && reached_ >= nextPoll)
+                {
+                    nextPoll = reached_ + kPollStride;
+                    complete_ = !stop();
+                }
             }
             std::vector<std::uint32_t>().swap(buckets[b]);
         }

@@ -37,6 +37,33 @@ namespace twinmcs
         chain_.resize(std::min<std::size_t>(longest, 256));
     }
 
+    void StepRecovery::setWorld(std::shared_ptr<const CollisionWorld> world, double safetyMargin)
+    {
+        world_ = std::move(world);
+        margin_ = safetyMargin;
+    }
+
+    bool StepRecovery::stepAlong(const ompl::base::State *current, PairStateView::Poses &poses, std::size_t k,
+                                 const PairPose *chain, std::size_t length, std::size_t &index,
+                                 ompl::base::State *next) const
+    {
+        PairStateView::Poses to = poses;
+        for (std::size_t i = length; i-- > index;)
+        {
+            const double shift = robotShift(poses[k], chain[i]);
+            if (shift > stepSize_ || shift <= 1e-9)
+                continue;
+            to[k] = chain[i];
+            if (tryMove(current, to, next))
+            {
+                poses[k] = chain[i];
+                index = i + 1;
+                return true;
+            }
+        }
+        return false;
+    }
+
     bool StepRecovery::guides(std::size_t k, const PairPose &pose) const
     {
         return k < guides_.size() && guides_[k] && std::isfinite(guides_[k]->costToGo(pose));
@@ -70,26 +97,16 @@ namespace twinmcs
         bool any = false;
         for (std::size_t k = 0; k < n; ++k)
         {
-            if (k >= guides_.size() || !guides_[k])
-                continue;
-            const PairPose &goal = guides_[k]->goal();
-            if ((from[k].robotI() - goal.robotI()).norm() <= arrivedDistance &&
-                (from[k].robotJ() - goal.robotJ()).norm() <= arrivedDistance)
+            if (k >= guides_.size() || !guides_[k] || robotShift(from[k], guides_[k]->goal()) <= arrivedDistance)
                 continue;
             const std::size_t length = guides_[k]->descent(from[k], chain_.data(), chain_.size());
-            for (std::size_t i = length; i-- > 0;)
+            to = from;
+            std::size_t index = 0;
+            if (stepAlong(current, to, k, chain_.data(), length, index, next))
             {
-                if (robotShift(from[k], chain_[i]) > stepSize_ || robotShift(from[k], chain_[i]) <= 1e-9)
-                    continue;
-                to = from;
-                to[k] = chain_[i];
-                if (tryMove(current, to, next))
-                {
-                    target[k] = chain_[i];
-                    moves[k] = true;
-                    any = true;
-                    break;
-                }
+                target[k] = to[k];
+                moves[k] = true;
+                any = true;
             }
         }
         if (!any)

@@ -19,7 +19,7 @@
 
 namespace twinmcs
 {
-    void StepwisePlanner::prepareGuides()
+    bool StepwisePlanner::prepareGuides(const ompl::base::PlannerTerminationCondition &ptc)
     {
         guides_.clear();
         hasCarrot_.fill(false);
@@ -27,15 +27,22 @@ namespace twinmcs
         guideBytes_ = 0;
         recovery_ = std::make_unique<StepRecovery>(si_, stepSize_);
         if (!view_ || !(guidedGoal_ || guideHabitat_ || recover_))
-            return;
+            return true;
         const PairGuideOptions options(guideOptions_.resolution(), guideOptions_.headings(), guideOptions_.maxCells(),
                                        pairChecker_->safetyMargin());
         const auto started = std::chrono::steady_clock::now();
         unsigned long bytes = 0;
         for (std::size_t k = 0; k < view_->pairCount(); ++k)
         {
-            guides_.push_back(GuideCache::get(pairChecker_->sharedWorld(), goalPoses_[k], options));
+            guides_.push_back(GuideCache::get(pairChecker_->sharedWorld(), goalPoses_[k], options, nullptr,
+                                              [&ptc] { return ptc(); }));
             bytes += guides_.back()->memoryBytes();
+            if (!guides_.back()->complete())
+            {
+                OMPL_INFORM("%s: stopped while building the guide of pair %zu", getName().c_str(), k);
+                guides_.clear();
+                return false;
+            }
         }
         guideSeconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
         guideBytes_ = bytes;
@@ -47,9 +54,11 @@ namespace twinmcs
         recovery_->setPairs(view_.get(), guides_, [this](const ompl::base::State *from, ompl::base::State *to) {
             timeStep(from, to);
         });
+        recovery_->setWorld(pairChecker_->sharedWorld(), pairChecker_->safetyMargin());
         OMPL_INFORM("%s: guides of %zu pairs in %.3f s (%.1f MB), lattice %.2f px x %u headings", getName().c_str(),
                     guides_.size(), guideSeconds_.load(), bytes / 1e6, guides_.front()->resolution(),
                     guides_.front()->headings());
+        return true;
     }
 
     double StepwisePlanner::guideCost(std::size_t k, const PairPose &pose) const
@@ -162,6 +171,23 @@ namespace twinmcs
                                  (poses[k].robotJ() - goalPoses_[k].robotJ()).norm() <= stepSize_;
             if (!arrived && !recovery_->guides(k, poses[k]))
                 return false;
+        }
+        return true;
+    }
+
+    bool StepwisePlanner::yieldTo(const ompl::base::State *current)
+    {
+        if (yieldCells_ == 0 || !view_ || view_->pairCount() < 2 || guides_.empty() ||
+            yields_ >= kYieldsPerPair * view_->pairCount())
+            return false;
+        std::vector<ompl::base::State *> states;
+        if (!recovery_->yield(current, stepSize_, yieldCells_, states))
+            return false;
+        ++yields_;
+        for (ompl::base::State *state : states)
+        {
+            path_.push_back(state);
+            ++steps_;
         }
         return true;
     }

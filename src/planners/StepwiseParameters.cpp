@@ -42,6 +42,8 @@ namespace twinmcs
                                    &StepwisePlanner::getRecoverySteps, "1:1:1000");
         declareParam<unsigned int>("bridge_iterations", this, &StepwisePlanner::setBridgeIterations,
                                    &StepwisePlanner::getBridgeIterations, "0:1000:10000000");
+        declareParam<unsigned int>("yield_cells", this, &StepwisePlanner::setYieldCells,
+                                   &StepwisePlanner::getYieldCells, "0:1000:10000000");
         declareParam<double>("guide_resolution", this, &StepwisePlanner::setGuideResolution,
                              &StepwisePlanner::getGuideResolution, "0.:0.5:100.");
         declareParam<unsigned int>("guide_headings", this, &StepwisePlanner::setGuideHeadings,
@@ -75,6 +77,7 @@ namespace twinmcs
                                    [this] { return std::to_string(bestDistance_.load()); });
         addPlannerProgressProperty("recoveries INTEGER", [this] { return std::to_string(recoveries_.load()); });
         addPlannerProgressProperty("bridges INTEGER", [this] { return std::to_string(bridges_.load()); });
+        addPlannerProgressProperty("yields INTEGER", [this] { return std::to_string(yields_.load()); });
         addPlannerProgressProperty("guide time REAL", [this] { return std::to_string(guideSeconds_.load()); });
         addPlannerProgressProperty("guide memory bytes INTEGER",
                                    [this] { return std::to_string(guideBytes_.load()); });

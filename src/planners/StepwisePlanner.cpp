@@ -73,6 +73,7 @@ namespace twinmcs
         bestDistance_ = 0.0;
         recoveries_ = 0;
         bridges_ = 0;
+        yields_ = 0;
         guides_.clear();
         recovery_.reset();
     }
@@ -149,6 +150,9 @@ namespace twinmcs
         steps_ = 0;
         evaluations_ = 0;
         stalls_ = 0;
+        recoveries_ = 0;
+        bridges_ = 0;
+        yields_ = 0;
         // Every solve() starts again from the first valid start state.
         pis_.restart();
         const ompl::base::State *start = pis_.nextStart();
@@ -178,7 +182,8 @@ namespace twinmcs
         }
         OMPL_INFORM("%s: planning with %s, %s, %u decision variables, step %g", getName().c_str(), rule_.c_str(),
                     view_ ? "robot pairs" : "generic real coordinates", dimension_, stepSize_);
-        prepareGuides();
+        if (!prepareGuides(ptc))
+            return ompl::base::PlannerStatus::TIMEOUT;
 
         const ompl::base::Goal &goal = *pdef_->getGoal();
         double bestDistance = std::numeric_limits<double>::infinity();
@@ -210,6 +215,9 @@ namespace twinmcs
         unsigned int stretch = recoverySteps_;
         unsigned int failedBridges = 0;
         unsigned int stallsInRow = 0;
+        // The least progress when the last guide-following stretch began: a stuck search that has not passed it
+        // since lets pairs make way (yield) before it follows the guides again.
+        double progressAtRecovery = std::numeric_limits<double>::infinity();
         while (!exact_ && !ptc && steps_ < maxSteps_)
         {
             current = path_.back();
@@ -286,8 +294,22 @@ namespace twinmcs
             // guides cannot help; a failed bridge ends the run.
             sinceProgress = 0;
             stallsInRow = 0;
+            const bool stale = !(bestProgress < progressAtRecovery - 1e-9);
+            if ((guideFailed || stale) && yieldTo(path_.back()))
+            {
+                progressAtRecovery = std::numeric_limits<double>::infinity();
+                double distance = std::numeric_limits<double>::infinity();
+                exact_ = goal.isSatisfied(path_.back(), &distance);
+                if (exact_ || distance < bestDistance)
+                {
+                    bestDistance = distance;
+                    bestIndex = path_.size() - 1;
+                }
+                continue;
+            }
             if (!guideFailed && guidedEverywhere(path_.back()))
             {
+                progressAtRecovery = bestProgress;
                 ++recoveries_;
                 recoveryLeft = stretch;
                 stretch = stretch > std::numeric_limits<unsigned int>::max() / 2 ? stretch : 2 * stretch;

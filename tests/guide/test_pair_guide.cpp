@@ -165,3 +165,92 @@ BOOST_AUTO_TEST_CASE(the_cache_shares_one_build_per_world_goal_and_options)
     GuideCache::get(w, pose(95.0, 105.0, 0.0), kCoarse, &built);
     BOOST_TEST(built);
 }
+
+BOOST_AUTO_TEST_CASE(a_stopped_build_is_incomplete_and_not_cached)
+{
+    auto w = std::make_shared<const CollisionWorld>(WorldBounds(0.0, 0.0, 200.0, 200.0), std::vector<Obstacle>{},
+                                                    PairGeometry(5.0, 10.0));
+    const PairGuideOptions fine(2.5, 16);
+    unsigned int polls = 0;
+    const PairGuide stopped(*w, pose(105.0, 105.0, 0.0), fine, [&polls] { return ++polls >= 2; });
+    BOOST_TEST(!stopped.complete());
+    BOOST_TEST(polls == 2u);
+    BOOST_TEST(stopped.reachedCount() < stopped.cellCount());
+    const PairGuide whole(*w, pose(105.0, 105.0, 0.0), fine, [] { return false; });
+    BOOST_TEST(whole.complete());
+    BOOST_TEST(whole.reachedCount() > stopped.reachedCount());
+
+    GuideCache::clear();
+    bool built = false;
+    const auto first = GuideCache::get(w, pose(105.0, 105.0, 0.0), fine, &built, [] { return true; });
+    BOOST_TEST(built);
+    BOOST_TEST(!first->complete());
+    const auto second = GuideCache::get(w, pose(105.0, 105.0, 0.0), fine, &built);
+    BOOST_TEST(built);
+    BOOST_TEST(second->complete());
+}
+
+BOOST_AUTO_TEST_CASE(nearest_where_walks_the_lattice_to_the_nearest_target_pose)
+{
+    const CollisionWorld w = world({});
+    const PairGuide guide(w, pose(105.0, 105.0, 0.0), kCoarse);
+    const auto free = [](const PairPose &) { return 1e9; };
+    const auto east = [](const PairPose &p) { return p.center.x() >= 150.0; };
+    // Straight east from (105, 105) along the cells at 105 (or 115), ..., 155: 50 px in all.
+    const PairPose from = pose(105.0, 105.0, 0.0);
+    const std::vector<PairPose> path = guide.nearestWhere(from, free, east, 10000);
+    BOOST_TEST_REQUIRE(path.size() >= 5u);
+    BOOST_TEST(PairGuide::travel(from, path.front()) <= 10.0 + 1e-9);
+    double travel = PairGuide::travel(from, path.front());
+    for (std::size_t i = 0; i < path.size(); ++i)
+    {
+        BOOST_TEST(path[i].center.y() == 105.0, boost::test_tools::tolerance(1e-9));
+        BOOST_TEST(path[i].heading == 0.0);
+        if (i > 0)
+        {
+            BOOST_TEST(path[i].center.x() == path[i - 1].center.x() + 10.0, boost::test_tools::tolerance(1e-9));
+            travel += PairGuide::travel(path[i - 1], path[i]);
+        }
+    }
+    BOOST_TEST(path.back().center.x() == 155.0, boost::test_tools::tolerance(1e-9));
+    BOOST_TEST(travel == 50.0, boost::test_tools::tolerance(1e-9));
+    // Nothing satisfies the target: empty, after the cell budget or the whole lattice.
+    BOOST_TEST(guide.nearestWhere(pose(105.0, 105.0, 0.0), free, [](const PairPose &) { return false; }, 50).empty());
+}
+
+BOOST_AUTO_TEST_CASE(nearest_where_keeps_clear_of_bodies_the_guide_does_not_know)
+{
+    const CollisionWorld w = world({});
+    const PairGuide guide(w, pose(105.0, 105.0, 0.0), kCoarse);
+    // A disc of radius 10 at (130, 105) on the way east; the pair reaches 15 px from its stick centre, so its
+    // clearance from the disc is at least the centres' distance less 25.
+    const Vec2 disc(130.0, 105.0);
+    const auto clearance = [&](const PairPose &p) { return (p.center - disc).norm() - 25.0; };
+    const auto east = [](const PairPose &p) { return p.center.x() >= 150.0; };
+    const PairPose from = pose(105.0, 75.0, 0.0);
+    const std::vector<PairPose> path = guide.nearestWhere(from, clearance, east, 10000);
+    BOOST_TEST_REQUIRE(path.size() >= 2u);
+    BOOST_TEST(path.back().center.x() >= 150.0);
+    double travel = PairGuide::travel(from, path.front());
+    for (std::size_t i = 0; i < path.size(); ++i)
+    {
+        BOOST_TEST(clearance(path[i]) > 0.0, "pose " << i);
+        if (i == 0)
+            continue;
+        const double sweep = (path[i].center - path[i - 1].center).norm() +
+                             15.0 * std::abs(std::remainder(path[i].heading - path[i - 1].heading, 2.0 * kPi));
+        BOOST_TEST(clearance(path[i - 1]) + clearance(path[i]) > sweep, "edge " << i);
+        travel += PairGuide::travel(path[i - 1], path[i]);
+    }
+    // Straight east from (105, 75) the pair would be 30 px from the disc's centre: clear. From (105, 95) it
+    // could not pass; the path there goes round.
+    BOOST_TEST(travel == 50.0, boost::test_tools::tolerance(1e-9));
+    const std::vector<PairPose> round = guide.nearestWhere(pose(105.0, 95.0, 0.0), clearance, east, 10000);
+    BOOST_TEST_REQUIRE(!round.empty());
+    double roundTravel = PairGuide::travel(pose(105.0, 95.0, 0.0), round.front());
+    for (std::size_t i = 1; i < round.size(); ++i)
+        roundTravel += PairGuide::travel(round[i - 1], round[i]);
+    BOOST_TEST(roundTravel > 50.0);
+    for (const PairPose &p : round)
+        BOOST_TEST(clearance(p) > 0.0);
+}

@@ -24,3 +24,5 @@ twinmcs_add_test_run(test_planners_guided_twin_mcs test_planners_guided_worlds A
 set_tests_properties(test_planners_guided_worlds test_planners_guided_two_pair_worlds PROPERTIES TIMEOUT 900 COST 80
   LABELS long)
 set_tests_properties(test_planners_guided_twin_mcs PROPERTIES TIMEOUT 900 COST 80 LABELS sanitizer)
+twinmcs_add_test(test_planners_step_recovery SOURCES test_step_recovery.cpp LIBS twinmcs_planners twinmcs_io)
+set_tests_properties(test_planners_step_recovery PROPERTIES TIMEOUT 600)

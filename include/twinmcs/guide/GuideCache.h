@@ -4,6 +4,7 @@
 #include <twinmcs/guide/PairGuide.h>
 
 #include <cstddef>
+#include <functional>
 #include <memory>
 
 namespace twinmcs
@@ -24,10 +25,12 @@ namespace twinmcs
         /**
          * The guide of `world`, `goal` and `options`: the cached one, or a new build (then cached).
          * @param built set to true when this call built it (false when it was cached), if not null.
+         * @param stop passed to the build (PairGuide's constructor): a build it stops is returned incomplete
+         *        and not cached.
          */
         static std::shared_ptr<const PairGuide> get(const std::shared_ptr<const CollisionWorld> &world,
                                                     const PairPose &goal, const PairGuideOptions &options,
-                                                    bool *built = nullptr);
+                                                    bool *built = nullptr, const std::function<bool()> &stop = {});
 
         /** Drops every cached guide (guides still held by planners live on until those let go). */
         static void clear();

@@ -7,6 +7,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace twinmcs
@@ -76,12 +77,19 @@ namespace twinmcs
     {
     public:
         /**
-         * Builds the cost-to-go (Dijkstra over every cell reachable from the goal).
+         * Builds the cost-to-go (fast marching over every cell reachable from the goal).
          * @param world the obstacles and bounds (only referenced during construction).
          * @param goal the goal pose; its separation is every lattice pose's.
          * @param options the lattice.
+         * @param stop polled every few thousand cells while building, if given: when it returns true the build
+         *        stops and the guide is incomplete (complete() is false; its values are only upper bounds of the
+         *        near part).
          */
-        PairGuide(const CollisionWorld &world, const PairPose &goal, const PairGuideOptions &options);
+        PairGuide(const CollisionWorld &world, const PairPose &goal, const PairGuideOptions &options,
+                  const std::function<bool()> &stop = {});
+
+        /** False when the build was stopped before it reached every cell it could. */
+        bool complete() const { return complete_; }
 
         /**
          * The cost-to-go of a pose, px: over the lattice cells around it (the 2 x 2 x 2 that enclose it, or the
@@ -98,6 +106,20 @@ namespace twinmcs
          * @return the number of poses written (0 when costToGo(from) is infinite).
          */
         std::size_t descent(const PairPose &from, PairPose *out, std::size_t capacity) const;
+
+        /**
+         * Dijkstra by travel over the lattice (Dijkstra 1959) from the cell near `from` to the nearest cell whose
+         * pose satisfies `target`, through cells reached from the goal (so the goal stays reachable from where
+         * it ends) along certified edges that also keep clear of bodies the guide does not know (other pairs):
+         * `clearanceFrom(pose)` is a pose's exact clearance from them, px, and an edge is used only when those of
+         * its ends sum to more than its sweep plus twice the margin, the certification of the lattice's edges.
+         * At most `maxCells` cells are settled. This is where a pair can make way for another (StepRecovery).
+         * @return the path's poses, from the cell near `from` to the target cell; empty when none is found
+         *         (the move from `from` to the first pose is not checked here).
+         */
+        std::vector<PairPose> nearestWhere(const PairPose &from, const std::function<double(const PairPose &)> &clearanceFrom,
+                                           const std::function<bool(const PairPose &)> &target,
+                                           std::size_t maxCells) const;
 
         /** The goal pose. */
         const PairPose &goal() const { return goal_; }
@@ -148,7 +170,7 @@ namespace twinmcs
         PairPose poseOf(std::size_t cell) const;
         /** The cell near `pose` with the least cost-to-go plus travel, or npos. */
         std::size_t bestCellNear(const PairPose &pose, double &value) const;
-        void build(const CollisionWorld &world, const PairGuideOptions &options);
+        void build(const CollisionWorld &world, const PairGuideOptions &options, const std::function<bool()> &stop);
         /** True if the edge between cells a and b, whose sweep is `sweep` px, is certified by their clearances. */
         bool edgeCertified(std::size_t a, std::size_t b, double sweep) const
         {
@@ -169,6 +191,7 @@ namespace twinmcs
         std::vector<std::size_t> seeds_;
         std::vector<Node> nodes_;
         std::size_t reached_{0};
+        bool complete_{true};
         double buildSeconds_{0.0};
         std::size_t memoryBytes_{0};
     };

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 
+#include <twinmcs/collision/CollisionWorld.h>
 #include <twinmcs/guide/PairGuide.h>
 #include <twinmcs/validity/PairStateView.h>
 
@@ -23,9 +24,15 @@ namespace twinmcs
      *   Randomized Path Planner (1991) on a navigation function, so it cannot be caught in a local minimum.
      * - bridge(): OMPL's RRT-Connect (Kuffner & LaValle 2000) from the current state to the goal, with a
      *   deterministic iteration budget, its path shortened by OMPL's simplifier (shortcutting, Hauser &
-     *   Ng-Thow-Hing 2010) and cut into steps. It joins what the guides do not see: a pair in another pair's
-     *   way, and passages finer than the guide's lattice.
-     * Every motion either makes is certified by the space information's motion validator.
+     *   Ng-Thow-Hing 2010) and cut into steps. It joins what the guides do not see: passages finer than the
+     *   guide's lattice, and pairs in each other's way that yield() could not part.
+     * - yield(): pairs make way for one another (several pairs): one pair's whole guide path is taken as its
+     *   route, every other pair that stands on it first moves to the nearest lattice pose off it (a search over
+     *   its own guide's lattice that keeps clear of the pairs where they are), then the pair follows its
+     *   route to its goal. Prioritised planning (Erdmann & Lozano-Perez 1987) with the pairs that block the
+     *   route pushed aside, as in Push and Swap (Luna & Bekris 2011); the pairs are tried in order of their
+     *   cost-to-go, the farthest first.
+     * Every motion these make is certified by the space information's motion validator.
      */
     class StepRecovery
     {
@@ -43,6 +50,12 @@ namespace twinmcs
          */
         void setPairs(const PairStateView *view, std::vector<std::shared_ptr<const PairGuide>> guides,
                       std::function<void(const ompl::base::State *, ompl::base::State *)> timeStep);
+
+        /**
+         * The world and the validity checker's safety margin (px), which yield() measures the pairs' clearances
+         * from one another with; without them yield() does nothing.
+         */
+        void setWorld(std::shared_ptr<const CollisionWorld> world, double safetyMargin);
 
         /** True if pair k has a guide and its guide reaches the goal from `pose`. */
         bool guides(std::size_t k, const PairPose &pose) const;
@@ -63,7 +76,34 @@ namespace twinmcs
                     const ompl::base::PlannerTerminationCondition &ptc, unsigned int iterations,
                     std::vector<ompl::base::State *> &out) const;
 
+        /**
+         * Pairs make way for one pair that then goes to its goal (see the class), from `current`; pairs within
+         * `arrivedDistance` px of their goals only make way. Each search for a place off the route settles at
+         * most `maxCells` lattice cells.
+         * @return true if some pair reached its goal so; the states after `current`, no step longer than the
+         *         step size, are then appended to `out` (new states the caller frees).
+         */
+        bool yield(const ompl::base::State *current, double arrivedDistance, std::size_t maxCells,
+                   std::vector<ompl::base::State *> &out) const;
+
     private:
+        /** Lattice poses of a route that yield() takes at most. */
+        static constexpr std::size_t kRouteCapacity = 8192;
+
+        /**
+         * Pair k's farthest pose among chain[index, length) within one step of poses[k] that a valid motion from
+         * `current` reaches (the others at `poses`). On success `next` holds the state, poses[k] the pose and
+         * `index` points past it. @return false if none does.
+         */
+        bool stepAlong(const ompl::base::State *current, PairStateView::Poses &poses, std::size_t k,
+                       const PairPose *chain, std::size_t length, std::size_t &index, ompl::base::State *next) const;
+        /**
+         * True if a pair at `pose` keeps clear of a pair that moves along `route` (consecutive poses, each
+         * motion straight): certified as the lattice's edges are, by the clearances at the motions' ends.
+         */
+        bool offRoute(const std::vector<PairPose> &route, const PairPose &pose) const;
+        /** The least clearance, px, of a pair at `pose` from the pairs other than k at `poses`. */
+        double clearanceFromOthers(const PairStateView::Poses &poses, std::size_t k, const PairPose &pose) const;
         /** The largest robot-centre displacement between two poses of a pair, px. */
         static double robotShift(const PairPose &a, const PairPose &b);
         /** True if `to` (pair poses) is a valid step from `current`, time set; `next` holds it on success. */
@@ -75,5 +115,7 @@ namespace twinmcs
         std::vector<std::shared_ptr<const PairGuide>> guides_;
         std::function<void(const ompl::base::State *, ompl::base::State *)> timeStep_;
         std::vector<PairPose> chain_;
+        std::shared_ptr<const CollisionWorld> world_;
+        double margin_{0.0};
     };
 }  // namespace twinmcs

@@ -56,7 +56,8 @@ namespace twinmcs
      * take (PairGuide, built once per problem and shared through GuideCache) measured through a "carrot", the
      * farthest pose of the guide's path that a straight certified motion reaches; a stuck search (no new
      * least cost-to-go for stuck_steps steps, or max_stalls waits in a row) follows the guides for a stretch
-     * (StepRecovery), and where they cannot help a certified RRT-Connect bridge joins it to the goal. In the
+     * (StepRecovery), pairs in one another's way make way (yield_cells), and where none of that helps a
+     * certified RRT-Connect bridge joins it to the goal. In the
      * paper's reading (goal_term = straight, habitat = goal, recovery = none), after max_stalls consecutive
      * waits, after max_steps steps, or when the termination condition fires (also polled inside the
      * optimiser), the path to the state closest to the goal is returned as an approximate solution (TIMEOUT
@@ -188,6 +189,17 @@ namespace twinmcs
         unsigned int getBridgeIterations() const { return bridgeIterations_; }
 
         /**
+         * Several pairs (recovery = guide): when a search is stuck and the last guide-following stretch made no
+         * progress, or a pair's guide is blocked by another pair, the pairs first try to make way for one
+         * another (StepRecovery::yield: the farthest pair's guide path is its route, the pairs on it move to
+         * the nearest lattice poses off it, then it goes to its goal), at most kYieldsPerPair times a pair in
+         * a run. This is the most lattice cells each search for a place off the route settles; 0 turns
+         * yielding off (then only the bridge parts pairs). Default 20000.
+         */
+        void setYieldCells(unsigned int cells) { yieldCells_ = cells; }
+        unsigned int getYieldCells() const { return yieldCells_; }
+
+        /**
          * The guide's lattice spacing, px (0, the default: the finest that keeps guide_cells).
          * @throws ompl::Exception naming guide_resolution unless finite and >= 0.
          */
@@ -232,6 +244,8 @@ namespace twinmcs
         /** Guide-following stretches and RRT-Connect bridges of the last solve(). */
         unsigned long getRecoveryCount() const { return recoveries_; }
         unsigned long getBridgeCount() const { return bridges_; }
+        /** Times pairs made way for one another (yield) in the last solve(). */
+        unsigned long getYieldCount() const { return yields_; }
         /** Time the last solve() spent obtaining its guides (building, or finding them cached), s. */
         double getGuideSeconds() const { return guideSeconds_; }
         /** Memory of the last solve()'s guides, bytes. */
@@ -313,8 +327,11 @@ namespace twinmcs
         /** One prioritised step of all pairs into `next`; false if the joint motion is not valid (a wait). */
         bool prioritisedStep(const ompl::base::State *current, StepProblem &problem, ompl::base::State *next,
                              const ompl::base::PlannerTerminationCondition &ptc);
-        /** Obtains each pair's guide (GuideCache) when the goal term, the habitat or the recovery needs one. */
-        void prepareGuides();
+        /**
+         * Obtains each pair's guide (GuideCache) when the goal term, the habitat or the recovery needs one.
+         * @return false if `ptc` stopped a build (then there are no guides).
+         */
+        bool prepareGuides(const ompl::base::PlannerTerminationCondition &ptc);
         /** The measure of progress that stuck detection watches: the sum of the pairs' goal distances. */
         double progress(const ompl::base::State *state) const;
         /** True if every pair not yet within a step of its goal has a guide that reaches it from `state`. */
@@ -327,6 +344,11 @@ namespace twinmcs
         void chooseCarrot(std::size_t k, const ompl::base::State *current, const PairStateView::Poses &poses);
         /** Pair k's pose one step along its guide from `from` into `out`; false if it has no guide there. */
         bool guideHabitat(std::size_t k, const PairPose &from, PairPose &out) const;
+        /**
+         * Pairs make way for one another from `current` (StepRecovery::yield, yield_cells > 0, several pairs); on
+         * success the states are appended to the path.
+         */
+        bool yieldTo(const ompl::base::State *current);
         /** An RRT-Connect bridge from `current` to the goal; on success its states are appended to the path. */
         bool bridgeToGoal(const ompl::base::State *current, const ompl::base::PlannerTerminationCondition &ptc);
         /** True if every robot (pair mode) or the state (generic) is within one step of the goal state. */
@@ -351,6 +373,7 @@ namespace twinmcs
         unsigned int stuckSteps_{8};
         unsigned int recoverySteps_{10};
         unsigned int bridgeIterations_{100000};
+        unsigned int yieldCells_{20000};
         PairGuideOptions guideOptions_{};
         unsigned int candidateSamples_{8};
         unsigned int evaluationsPerStep_{0};
@@ -384,6 +407,8 @@ namespace twinmcs
         mutable std::vector<PairPose> chain_;
         /** Bridges a run may try where the guides reach every pair. */
         static constexpr unsigned int kBridgeAttempts = 3;
+        /** Yields a run may make, per pair. */
+        static constexpr unsigned int kYieldsPerPair = 2;
         /** Lattice poses of the guide's path that a carrot is looked for along. */
         static constexpr std::size_t kCarrotHorizon = 256;
         std::vector<PairPose> carrotChain_;
@@ -403,6 +428,7 @@ namespace twinmcs
         std::atomic<double> bestDistance_{0.0};
         std::atomic<unsigned long> recoveries_{0};
         std::atomic<unsigned long> bridges_{0};
+        std::atomic<unsigned long> yields_{0};
         std::atomic<double> guideSeconds_{0.0};
         std::atomic<unsigned long> guideBytes_{0};
     };
