@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: BSD-3-Clause
 twinmcs_add_component(planners
   SOURCES PlannerRegistry.cpp RejectionPathLengthObjective.cpp ScenarioSetup.cpp ScenarioPlanner.cpp
-    StepFitness.cpp StepRecovery.cpp StepYield.cpp StepwisePlanner.cpp StepwiseParameters.cpp StepwiseStep.cpp
+    StepFitness.cpp StepRecovery.cpp StepYield.cpp PathImprover.cpp StepwiseAnytime.cpp StepwisePlanner.cpp StepwiseParameters.cpp StepwiseStep.cpp
     StepwiseGuidance.cpp TwinMCS.cpp CuckooSearchPlanner.cpp
     ImperialistFireflyPlanner.cpp ArtificialBeeColonyPlanner.cpp
     RectangleDetour.cpp ShortestDistancePlanner.cpp

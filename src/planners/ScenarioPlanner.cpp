@@ -2,6 +2,7 @@
 #include <twinmcs/planners/RejectionPathLengthObjective.h>
 #include <twinmcs/planners/ScenarioPlanner.h>
 #include <twinmcs/planners/ScenarioSetup.h>
+#include <twinmcs/planners/StepwisePlanner.h>
 
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/geometric/PathSimplifier.h>
@@ -12,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <optional>
 
 namespace twinmcs
 {
@@ -117,10 +119,22 @@ namespace twinmcs
         ompl::base::ProblemDefinitionPtr pdef = setup.makeProblemDefinition();
         auto objective = std::make_shared<RejectionPathLengthObjective>(si);
         // A non-optimising planner stops at its first path (PRM would otherwise roadmap until the time limit);
-        // an optimising one keeps improving until its budget ends.
-        if (!info.optimizing)
+        // an optimising one keeps improving until its budget ends, and a step-wise planner with its anytime
+        // improvement improves its own path until that converges.
+        const auto *stepwise = dynamic_cast<const StepwisePlanner *>(planner.get());
+        if (!info.optimizing && !(stepwise != nullptr && stepwise->getAnytime()))
             objective->setCostThreshold(objective->infiniteCost());
         pdef->setOptimizationObjective(objective);
+        // The times of the first exact path and of the last better one, for planners that report them (RRT*, the
+        // step-wise planners' anytime improvement); others have one exact path, when solve() returns.
+        std::optional<double> firstExact, lastExact;
+        pdef->setIntermediateSolutionCallback(
+            [&](const ompl::base::Planner *, const std::vector<const ompl::base::State *> &, const ompl::base::Cost &) {
+                const double t = ompl::time::seconds(ompl::time::now() - started);
+                if (!firstExact)
+                    firstExact = t;
+                lastExact = t;
+            });
         planner->setProblemDefinition(pdef);
         planner->setup();
 
@@ -134,6 +148,7 @@ namespace twinmcs
                 ptc, ompl::base::PlannerTerminationCondition([calls, budget] { return ++*calls > budget; }));
         }
         const ompl::base::PlannerStatus solved = planner->solve(ptc);
+        const double solvedAt = ompl::time::seconds(ompl::time::now() - started);
 
         Plan plan = failedPlan(scenario, request, statusOf(solved), "");
         const bool hasPath = (plan.status == PlanStatus::Exact || plan.status == PlanStatus::Approximate) &&
@@ -155,7 +170,10 @@ namespace twinmcs
                 simplifier.simplify(simplified, std::max(left, 0.0));
                 // Every segment is certified again; a simplification that fails the check is not used.
                 if (simplified.check())
+                {
                     path = simplified;
+                    lastExact = ompl::time::seconds(ompl::time::now() - started);
+                }
             }
             // Exact only if the planner says so and the path's end really reaches the goal.
             const bool approximate = plan.status == PlanStatus::Approximate;
@@ -164,6 +182,13 @@ namespace twinmcs
                 plan.status = PlanStatus::Approximate;
         }
         plan.planningTime = ompl::time::seconds(ompl::time::now() - started);
+        // Every pair's metrics carry the times of the first exact path and of the final one (joint planning).
+        if (plan.status == PlanStatus::Exact)
+            for (auto &[pair, figures] : plan.metrics)
+            {
+                figures["first_exact_time"] = firstExact.value_or(solvedAt);
+                figures["final_time"] = std::max(lastExact.value_or(solvedAt), firstExact.value_or(solvedAt));
+            }
         // Planners that count fitness evaluations (the step-wise ones) report them with every pair's metrics
         // (joint planning: the same count for each pair).
         const auto &progress = planner->getPlannerProgressProperties();

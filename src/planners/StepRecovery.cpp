@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include <twinmcs/planners/StepRecovery.h>
 
+#include <twinmcs/planners/PathImprover.h>
+
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/PathSimplifier.h>
@@ -152,36 +154,11 @@ namespace twinmcs
         ompl::geometric::PathSimplifier simplifier(si_);
         simplifier.reduceVertices(path);
         simplifier.shortcutPath(path);
-        // Cut every segment into steps of at most one step's length (the space's distance bounds how far any
-        // point moves, so it bounds the robots' displacement); the pieces lie on the certified segment and are
-        // checked again.
-        std::vector<ompl::base::State *> pieces;
+        // Every segment cut into steps of at most one step's length (the space's distance bounds how far any
+        // point moves, so it bounds the robots' displacement), each piece checked again.
+        PathImprover::cutIntoSteps(si_, path, stepSize_);
         for (std::size_t i = 1; i < path.getStateCount(); ++i)
-        {
-            const ompl::base::State *a = path.getState(i - 1), *b = path.getState(i);
-            const unsigned int m =
-                std::max(1u, static_cast<unsigned int>(std::ceil(si_->distance(a, b) / stepSize_ - 1e-9)));
-            bool accepted = true;
-            for (unsigned int p = 1; p <= m && accepted; ++p)
-            {
-                ompl::base::State *piece = si_->allocState();
-                si_->getStateSpace()->interpolate(a, b, static_cast<double>(p) / m, piece);
-                accepted = si_->checkMotion(pieces.empty() ? a : pieces.back(), piece);
-                pieces.push_back(piece);
-            }
-            if (!accepted)
-            {
-                // A piece the validator does not accept again: keep the whole segment, which it accepted.
-                for (ompl::base::State *piece : pieces)
-                    si_->freeState(piece);
-                pieces.assign(1, si_->cloneState(b));
-            }
-            // A goal sample may hold its heading a rounding error past pi.
-            for (ompl::base::State *piece : pieces)
-                si_->enforceBounds(piece);
-            out.insert(out.end(), pieces.begin(), pieces.end());
-            pieces.clear();
-        }
+            out.push_back(si_->cloneState(path.getState(i)));
         rrt.clear();
         return true;
     }

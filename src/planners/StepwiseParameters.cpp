@@ -14,10 +14,10 @@ namespace twinmcs
     void StepwisePlanner::declareFramework()
     {
         specs_.approximateSolutions = true;
-        specs_.optimizingPaths = false;
+        specs_.optimizingPaths = anytime_;
         specs_.directed = true;
         specs_.multithreaded = false;
-        specs_.canReportIntermediateSolutions = false;
+        specs_.canReportIntermediateSolutions = anytime_;
 
         declareParam<double>("step_size", this, &StepwisePlanner::setStepSize, &StepwisePlanner::getStepSize,
                              "0.1:0.1:1000.");
@@ -42,6 +42,9 @@ namespace twinmcs
                                    &StepwisePlanner::getRecoverySteps, "1:1:1000");
         declareParam<unsigned int>("bridge_iterations", this, &StepwisePlanner::setBridgeIterations,
                                    &StepwisePlanner::getBridgeIterations, "0:1000:10000000");
+        declareParam<bool>("anytime", this, &StepwisePlanner::setAnytime, &StepwisePlanner::getAnytime, "0,1");
+        declareParam<unsigned int>("anytime_patience", this, &StepwisePlanner::setAnytimePatience,
+                                   &StepwisePlanner::getAnytimePatience, "1:1:100");
         declareParam<unsigned int>("yield_cells", this, &StepwisePlanner::setYieldCells,
                                    &StepwisePlanner::getYieldCells, "0:1000:10000000");
         declareParam<double>("guide_resolution", this, &StepwisePlanner::setGuideResolution,
@@ -77,6 +80,8 @@ namespace twinmcs
                                    [this] { return std::to_string(bestDistance_.load()); });
         addPlannerProgressProperty("recoveries INTEGER", [this] { return std::to_string(recoveries_.load()); });
         addPlannerProgressProperty("bridges INTEGER", [this] { return std::to_string(bridges_.load()); });
+        addPlannerProgressProperty("best cost REAL", [this] { return std::to_string(bestCost_.load()); });
+        addPlannerProgressProperty("improvements INTEGER", [this] { return std::to_string(improvements_.load()); });
         addPlannerProgressProperty("yields INTEGER", [this] { return std::to_string(yields_.load()); });
         addPlannerProgressProperty("guide time REAL", [this] { return std::to_string(guideSeconds_.load()); });
         addPlannerProgressProperty("guide memory bytes INTEGER",
@@ -86,6 +91,20 @@ namespace twinmcs
     StepwisePlanner::~StepwisePlanner()
     {
         freeMemory();
+    }
+
+    void StepwisePlanner::setAnytime(bool anytime)
+    {
+        anytime_ = anytime;
+        specs_.optimizingPaths = anytime;
+        specs_.canReportIntermediateSolutions = anytime;
+    }
+
+    void StepwisePlanner::setAnytimePatience(unsigned int rounds)
+    {
+        if (rounds < 1)
+            throw ompl::Exception(getName(), "anytime_patience must be >= 1, got " + std::to_string(rounds));
+        anytimePatience_ = rounds;
     }
 
     void StepwisePlanner::setStepSize(double step)

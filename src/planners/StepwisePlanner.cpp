@@ -10,6 +10,7 @@
 #include <twinmcs/validity/PairValidityChecker.h>
 
 #include <ompl/base/PlannerData.h>
+#include <ompl/base/ScopedState.h>
 #include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/Exception.h>
@@ -51,6 +52,9 @@ namespace twinmcs
         for (ompl::base::State *s : path_)
             si_->freeState(s);
         path_.clear();
+        for (ompl::base::State *s : improved_)
+            si_->freeState(s);
+        improved_.clear();
         for (auto &c : candidates_)
             si_->freeState(c.second);
         candidates_.clear();
@@ -66,6 +70,7 @@ namespace twinmcs
     {
         ompl::base::Planner::clear();
         freeMemory();
+        rng_.setLocalSeed(seed_);
         exact_ = false;
         steps_ = 0;
         evaluations_ = 0;
@@ -74,6 +79,8 @@ namespace twinmcs
         recoveries_ = 0;
         bridges_ = 0;
         yields_ = 0;
+        improvements_ = 0;
+        bestCost_ = std::numeric_limits<double>::infinity();
         guides_.clear();
         recovery_.reset();
     }
@@ -153,6 +160,8 @@ namespace twinmcs
         recoveries_ = 0;
         bridges_ = 0;
         yields_ = 0;
+        improvements_ = 0;
+        bestCost_ = std::numeric_limits<double>::infinity();
         // Every solve() starts again from the first valid start state.
         pis_.restart();
         const ompl::base::State *start = pis_.nextStart();
@@ -190,8 +199,11 @@ namespace twinmcs
         exact_ = goal.isSatisfied(start, &bestDistance);
         bestDistance_ = bestDistance;
         std::size_t bestIndex = 0;
-        ompl::base::State *scratch = si_->allocState();
-        ompl::base::State *next = si_->allocState();
+        // Scoped: freed however the loop ends (a fitness or an optimiser may throw).
+        ompl::base::ScopedState<> scratchState(si_->getStateSpace());
+        ompl::base::ScopedState<> nextState(si_->getStateSpace());
+        ompl::base::State *scratch = scratchState.get();
+        ompl::base::State *next = nextState.get();
         StepProblem problem;
         std::size_t stepEvaluations = 0;
         unsigned int recorded = 0;
@@ -327,8 +339,6 @@ namespace twinmcs
             bestIndex = path_.size() - 1;
             goal.isSatisfied(path_.back(), &bestDistance);
         }
-        si_->freeState(scratch);
-        si_->freeState(next);
         bestDistance_ = bestDistance;
 
         if (!exact_ && bestIndex == 0)
@@ -341,10 +351,13 @@ namespace twinmcs
         const std::size_t last = exact_ ? path_.size() - 1 : bestIndex;
         for (std::size_t i = 0; i <= last; ++i)
             path->append(path_[i]);
-        pdef_->addSolutionPath(path, !exact_, exact_ ? 0.0 : bestDistance, getName());
+        reportSolution(path, exact_, bestDistance);
         OMPL_INFORM("%s: %s after %lu steps (%lu waits, %lu fitness evaluations), distance to goal %g",
                     getName().c_str(), exact_ ? "reached the goal" : "stopped short of the goal", steps_.load(),
                     stalls_.load(), evaluations_.load(), bestDistance);
+        // Anytime: the exact path is improved until the condition fires or nothing better comes.
+        if (exact_ && anytime_)
+            improvePath(*path, ptc);
         return exact_ ? ompl::base::PlannerStatus::EXACT_SOLUTION : ompl::base::PlannerStatus::APPROXIMATE_SOLUTION;
     }
 
@@ -433,7 +446,7 @@ namespace twinmcs
             const ompl::base::PlannerDataVertex vertex(path_[i], 0);
             if (i == 0)
                 data.addStartVertex(vertex);
-            else if (exact_ && i + 1 == path_.size())
+            else if (exact_ && i + 1 == path_.size() && improved_.empty())
                 data.addGoalVertex(vertex);
             else
                 data.addVertex(vertex);
@@ -442,5 +455,14 @@ namespace twinmcs
         }
         for (const auto &[from, state] : candidates_)
             data.addEdge(ompl::base::PlannerDataVertex(path_[from], 0), ompl::base::PlannerDataVertex(state, 1));
+        // The improved path (tag 2) from the start to its own goal state.
+        for (std::size_t i = 1; i < improved_.size(); ++i)
+        {
+            const ompl::base::PlannerDataVertex vertex(improved_[i], 2);
+            if (i + 1 == improved_.size())
+                data.addGoalVertex(vertex);
+            data.addEdge(ompl::base::PlannerDataVertex(i == 1 ? path_.front() : improved_[i - 1], i == 1 ? 0 : 2),
+                         vertex);
+        }
     }
 }  // namespace twinmcs

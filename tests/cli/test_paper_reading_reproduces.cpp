@@ -59,7 +59,7 @@ BOOST_AUTO_TEST_CASE(every_stepwise_planner_reproduces_the_committed_runs)
     // A generous limit: these planners stop on their own long before it, so the figures do not depend on it.
     const std::string args = "bench --scenarios scenarios/paper-static-10.yaml scenarios/paper-static-15.yaml "
                              "--planners twin-mcs,cs,icfa,abco,sda --seeds 2 --time-limit 120 --jobs 2 "
-                             "--param goal_term=straight --param habitat=goal --param recovery=none --out '" +
+                             "--param goal_term=straight --param habitat=goal --param recovery=none --param anytime=0 --out '" +
                              out.string() + "'";
     BOOST_TEST_REQUIRE(cli.run(args, (out.string() + ".log")) == 0, CliRunner::slurp(out.string() + ".log"));
     const auto committed = readRuns("docs/results/static/runs.csv");

@@ -26,3 +26,5 @@ set_tests_properties(test_planners_guided_worlds test_planners_guided_two_pair_w
 set_tests_properties(test_planners_guided_twin_mcs PROPERTIES TIMEOUT 900 COST 80 LABELS sanitizer)
 twinmcs_add_test(test_planners_step_recovery SOURCES test_step_recovery.cpp LIBS twinmcs_planners twinmcs_io)
 set_tests_properties(test_planners_step_recovery PROPERTIES TIMEOUT 600)
+twinmcs_add_test(test_planners_path_improver SOURCES test_path_improver.cpp LIBS twinmcs_planners twinmcs_io)
+set_tests_properties(test_planners_path_improver PROPERTIES TIMEOUT 600)

@@ -48,12 +48,12 @@ namespace
 
     /** Solves `scenario` with SDA; returns the status and fills the path's states as reals. */
     ob::PlannerStatus solve(const ScenarioSetup &setup, std::vector<std::vector<double>> &states,
-                            const std::string &params = "")
+                            const std::vector<std::string> &params = {})
     {
         auto planner = std::make_shared<ShortestDistancePlanner>(setup.spaceInformation());
-        if (!params.empty())
-            BOOST_TEST_REQUIRE(planner->params().setParam(params.substr(0, params.find('=')),
-                                                          params.substr(params.find('=') + 1)));
+        for (const std::string &param : params)
+            BOOST_TEST_REQUIRE(planner->params().setParam(param.substr(0, param.find('=')),
+                                                          param.substr(param.find('=') + 1)));
         const ob::ProblemDefinitionPtr pdef = setup.makeProblemDefinition();
         planner->setProblemDefinition(pdef);
         const ob::PlannerStatus status = planner->solve(20.0);
@@ -119,18 +119,20 @@ BOOST_AUTO_TEST_CASE(paper_scenarios_give_exact_plans_the_validator_accepts)
     }
 }
 
-BOOST_AUTO_TEST_CASE(the_same_problem_gives_the_same_path_whatever_the_seed)
+BOOST_AUTO_TEST_CASE(the_same_problem_gives_the_same_search_whatever_the_seed)
 {
+    // SDA's search has no randomness; the anytime improvement after it draws random shortcuts from the
+    // planner's seeded generator, so it is left out here (two planners, two seeds).
     const ScenarioSetup setup(loadScenario("scenarios/paper-static-12.yaml"));
     std::vector<std::vector<double>> first, second;
-    BOOST_TEST_REQUIRE(solve(setup, first) == ob::PlannerStatus::EXACT_SOLUTION);
-    BOOST_TEST_REQUIRE(solve(setup, second) == ob::PlannerStatus::EXACT_SOLUTION);
+    BOOST_TEST_REQUIRE(solve(setup, first, {"anytime=0"}) == ob::PlannerStatus::EXACT_SOLUTION);
+    BOOST_TEST_REQUIRE(solve(setup, second, {"anytime=0"}) == ob::PlannerStatus::EXACT_SOLUTION);
     BOOST_TEST_REQUIRE(first.size() == second.size());
     for (std::size_t i = 0; i < first.size(); ++i)
         BOOST_TEST(first[i] == second[i], boost::test_tools::per_element());
     // Fewer headings change the path: the parameter is used.
     std::vector<std::vector<double>> coarse;
-    solve(setup, coarse, "headings=8");
+    solve(setup, coarse, {"anytime=0", "headings=8"});
     BOOST_TEST((coarse != first));
 }
 

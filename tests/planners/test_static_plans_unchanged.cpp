@@ -28,7 +28,7 @@ namespace
 
     std::vector<std::pair<std::string, std::string>> paperReading()
     {
-        return {{"goal_term", "straight"}, {"habitat", "goal"}, {"recovery", "none"}};
+        return {{"goal_term", "straight"}, {"habitat", "goal"}, {"recovery", "none"}, {"anytime", "0"}};
     }
 
     void expectSamePlan(const std::string &planner, std::uint64_t seed)

@@ -18,6 +18,7 @@
 
 #include <cmath>
 #include <memory>
+#include <stdexcept>
 #include <string>
 
 using namespace twinmcs;
@@ -234,4 +235,46 @@ BOOST_AUTO_TEST_CASE(fitness_terms_follow_their_definitions)
     }
     f.setClearanceThreshold(20.0);
     BOOST_TEST(f.obstacleTerm(world, &pose, 1) == 0.25, boost::test_tools::tolerance(1e-9));
+}
+
+BOOST_AUTO_TEST_CASE(clear_restores_the_generator_so_that_a_second_solve_repeats_the_first)
+{
+    const ScenarioSetup setup(loadScenario("scenarios/paper-static-8.yaml"));
+    StepwisePlanner planner(setup.spaceInformation(), "Stepwise", std::make_shared<RandomSearch>());
+    std::vector<Plan> plans;
+    for (int run = 0; run < 2; ++run)
+    {
+        planner.clear();
+        ompl::base::PlannerStatus status;
+        plans.push_back(planWith(setup, planner, 60.0, status));
+        BOOST_TEST((status == ompl::base::PlannerStatus::EXACT_SOLUTION), status.asString());
+    }
+    BOOST_TEST_REQUIRE(plans[0].pairs.size() == plans[1].pairs.size());
+    for (std::size_t k = 0; k < plans[0].pairs.size(); ++k)
+    {
+        const auto &a = plans[0].pairs[k].waypoints, &b = plans[1].pairs[k].waypoints;
+        BOOST_TEST_REQUIRE(a.size() == b.size());
+        for (std::size_t i = 0; i < a.size(); ++i)
+            BOOST_TEST((a[i] == b[i]), "pair " << k << " waypoint " << i);
+    }
+}
+
+BOOST_AUTO_TEST_CASE(an_optimiser_that_throws_leaves_nothing_allocated)
+{
+    // The sanitizer suite's LeakSanitizer checks that the step's scratch states are freed on the way out.
+    class Throwing : public StepOptimizer
+    {
+    public:
+        const char *name() const override { return "throwing"; }
+        StepResult minimize(const StepProblem &, ompl::RNG &, const ompl::base::PlannerTerminationCondition &) const override
+        {
+            throw std::runtime_error("the optimiser failed");
+        }
+    };
+    const ScenarioSetup setup(loadScenario("scenarios/open.yaml"));
+    StepwisePlanner planner(setup.spaceInformation(), "Stepwise", std::make_shared<Throwing>());
+    planner.setProblemDefinition(setup.makeProblemDefinition());
+    planner.setup();
+    BOOST_CHECK_THROW(planner.solve(5.0), std::runtime_error);
+    planner.clear();
 }

@@ -8,11 +8,14 @@
 
 #include <ompl/base/Planner.h>
 #include <ompl/base/SpaceInformation.h>
+#include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/RandomNumbers.h>
 
 #include <array>
 #include <atomic>
 #include <cstddef>
+#include <cstdint>
+#include <limits>
 #include <memory>
 #include <string>
 #include <utility>
@@ -58,7 +61,7 @@ namespace twinmcs
      * least cost-to-go for stuck_steps steps, or max_stalls waits in a row) follows the guides for a stretch
      * (StepRecovery), pairs in one another's way make way (yield_cells), and where none of that helps a
      * certified RRT-Connect bridge joins it to the goal. In the
-     * paper's reading (goal_term = straight, habitat = goal, recovery = none), after max_stalls consecutive
+     * paper's reading (goal_term = straight, habitat = goal, recovery = none, anytime = false), after max_stalls consecutive
      * waits, after max_steps steps, or when the termination condition fires (also polled inside the
      * optimiser), the path to the state closest to the goal is returned as an approximate solution (TIMEOUT
      * if the planner never got closer than the start); so it is too when the recovery fails.
@@ -88,8 +91,9 @@ namespace twinmcs
         ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override;
         void clear() override;
         void setup() override;
-        /** The path (tag 0, in order, edges between consecutive states) and a sample of the candidates
-         *  evaluated at each step (tag 1, an edge from the state the step started at). */
+        /** The search's path (tag 0, in order, edges between consecutive states), a sample of the candidates
+         *  evaluated at each step (tag 1, an edge from the state the step started at) and, after an anytime
+         *  improvement, the best path (tag 2, from the start; its end is the goal vertex). */
         void getPlannerData(ompl::base::PlannerData &data) const override;
 
         /**
@@ -200,6 +204,20 @@ namespace twinmcs
         unsigned int getYieldCells() const { return yieldCells_; }
 
         /**
+         * Anytime improvement (default true; false is the paper's reading): after the first exact path, until the
+         * termination condition fires, the problem's optimisation objective (path length without one) is
+         * satisfied, or anytime_patience rounds in a row bring nothing better, the path is improved by certified
+         * shortcutting and cut again into steps (PathImprover), and each better path is added to the problem
+         * definition (and passed to its intermediate-solution callback). Not among moving obstacles.
+         */
+        void setAnytime(bool anytime);
+        bool getAnytime() const { return anytime_; }
+        /** Rounds without a better path that end the improvement. @throws ompl::Exception naming anytime_patience unless >= 1. */
+        void setAnytimePatience(unsigned int rounds);
+        /** Default 3. */
+        unsigned int getAnytimePatience() const { return anytimePatience_; }
+
+        /**
          * The guide's lattice spacing, px (0, the default: the finest that keeps guide_cells).
          * @throws ompl::Exception naming guide_resolution unless finite and >= 0.
          */
@@ -244,6 +262,10 @@ namespace twinmcs
         /** Guide-following stretches and RRT-Connect bridges of the last solve(). */
         unsigned long getRecoveryCount() const { return recoveries_; }
         unsigned long getBridgeCount() const { return bridges_; }
+        /** Better paths the anytime improvement found in the last solve(). */
+        unsigned long getImprovementCount() const { return improvements_; }
+        /** The cost of the best exact path of the last solve() under its objective (infinity before one). */
+        double getBestCost() const { return bestCost_; }
         /** Times pairs made way for one another (yield) in the last solve(). */
         unsigned long getYieldCount() const { return yields_; }
         /** Time the last solve() spent obtaining its guides (building, or finding them cached), s. */
@@ -349,6 +371,13 @@ namespace twinmcs
          * success the states are appended to the path.
          */
         bool yieldTo(const ompl::base::State *current);
+        /**
+         * Adds `path` to the problem definition (approximate with `distance` unless exact) and passes an exact
+         * one to the intermediate-solution callback, if any; records its cost.
+         */
+        void reportSolution(const std::shared_ptr<ompl::geometric::PathGeometric> &path, bool exact, double distance);
+        /** The anytime improvement of the exact `path` (setAnytime()); the best one becomes the planner's path. */
+        void improvePath(const ompl::geometric::PathGeometric &path, const ompl::base::PlannerTerminationCondition &ptc);
         /** An RRT-Connect bridge from `current` to the goal; on success its states are appended to the path. */
         bool bridgeToGoal(const ompl::base::State *current, const ompl::base::PlannerTerminationCondition &ptc);
         /** True if every robot (pair mode) or the state (generic) is within one step of the goal state. */
@@ -361,6 +390,8 @@ namespace twinmcs
         std::string rule_;
         StepFitness fitness_;
         ompl::RNG rng_;
+        /** The generator's seed at construction: clear() restores it, so that solve(), clear(), solve() repeats. */
+        std::uint_fast32_t seed_{rng_.getLocalSeed()};
         double stepSize_{20.0};
         unsigned int maxStalls_{10};
         unsigned int maxSteps_{1000};
@@ -374,6 +405,8 @@ namespace twinmcs
         unsigned int recoverySteps_{10};
         unsigned int bridgeIterations_{100000};
         unsigned int yieldCells_{20000};
+        bool anytime_{true};
+        unsigned int anytimePatience_{3};
         PairGuideOptions guideOptions_{};
         unsigned int candidateSamples_{8};
         unsigned int evaluationsPerStep_{0};
@@ -417,8 +450,10 @@ namespace twinmcs
         std::array<bool, PairStateView::kMaxPairs> hasCarrot_{};
         ompl::base::State *probe_{nullptr};
 
-        // The path and the sampled candidates (owned).
+        // The path and the sampled candidates (owned), and the anytime improvement's best path (owned; empty
+        // when there is none).
         std::vector<ompl::base::State *> path_;
+        std::vector<ompl::base::State *> improved_;
         std::vector<std::pair<std::size_t, ompl::base::State *>> candidates_;
         bool exact_{false};
 
@@ -429,6 +464,8 @@ namespace twinmcs
         std::atomic<unsigned long> recoveries_{0};
         std::atomic<unsigned long> bridges_{0};
         std::atomic<unsigned long> yields_{0};
+        std::atomic<unsigned long> improvements_{0};
+        std::atomic<double> bestCost_{std::numeric_limits<double>::infinity()};
         std::atomic<double> guideSeconds_{0.0};
         std::atomic<unsigned long> guideBytes_{0};
     };

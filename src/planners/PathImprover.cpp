@@ -1,0 +1,150 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include <twinmcs/planners/PathImprover.h>
+
+#include <ompl/util/Exception.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace twinmcs
+{
+    PathImprover::PathImprover(ompl::base::SpaceInformationPtr si, ompl::base::OptimizationObjectivePtr objective,
+                               double stepSize)
+      : si_(std::move(si)), objective_(std::move(objective)), stepSize_(stepSize)
+    {
+        if (!si_)
+            throw ompl::Exception("PathImprover", "needs space information, got null");
+        if (!objective_)
+            throw ompl::Exception("PathImprover", "needs an optimisation objective, got null");
+        if (!std::isfinite(stepSize) || stepSize <= 0.0)
+            throw ompl::Exception("PathImprover", "the step must be finite and > 0, got " + std::to_string(stepSize));
+    }
+
+    unsigned int PathImprover::improve(
+        ompl::geometric::PathGeometric &path, const ompl::base::PlannerTerminationCondition &ptc, unsigned int patience,
+        ompl::RNG &rng, const std::function<void(const ompl::geometric::PathGeometric &, ompl::base::Cost)> &better) const
+    {
+        if (path.getStateCount() < 3)
+            return 0;
+        ompl::base::Cost best = path.cost(objective_);
+        unsigned int found = 0;
+        for (unsigned int misses = 0; misses < patience && !ptc && !objective_->isSatisfied(best);)
+        {
+            ompl::geometric::PathGeometric candidate(path);
+            if (!shortcut(candidate, ptc, rng))
+            {
+                ++misses;
+                continue;
+            }
+            cutIntoSteps(si_, candidate, stepSize_);
+            const ompl::base::Cost cost = candidate.cost(objective_);
+            // Better by more than a rounding error, and certified again whole.
+            const bool gain = objective_->isCostBetterThan(cost, best) &&
+                              std::abs(cost.value() - best.value()) > 1e-9 * std::max(1.0, std::abs(best.value()));
+            if (!gain || !candidate.check())
+            {
+                ++misses;
+                continue;
+            }
+            misses = 0;
+            path = candidate;
+            best = cost;
+            ++found;
+            if (better)
+                better(path, best);
+        }
+        return found;
+    }
+
+    bool PathImprover::shortcut(ompl::geometric::PathGeometric &path, const ompl::base::PlannerTerminationCondition &ptc,
+                                ompl::RNG &rng) const
+    {
+        std::vector<ompl::base::State *> &states = path.getStates();
+        const std::size_t attempts = std::max<std::size_t>(8, states.size());
+        std::vector<double> at;
+        ompl::base::State *a = si_->allocState();
+        ompl::base::State *b = si_->allocState();
+        bool changed = false;
+        for (std::size_t attempt = 0; attempt < attempts && !ptc && states.size() >= 3; ++attempt)
+        {
+            // The path's length so far at each state, in the space's distance.
+            at.assign(1, 0.0);
+            for (std::size_t i = 1; i < states.size(); ++i)
+                at.push_back(at.back() + si_->distance(states[i - 1], states[i]));
+            double t1 = rng.uniformReal(0.0, at.back()), t2 = rng.uniformReal(0.0, at.back());
+            if (t1 > t2)
+                std::swap(t1, t2);
+            // The segments they fall on: i holds t1 (states i, i + 1), j holds t2; one segment is straight already.
+            const auto segment = [&](double t) {
+                const std::size_t k = static_cast<std::size_t>(std::upper_bound(at.begin(), at.end(), t) - at.begin());
+                return std::min(k == 0 ? 0 : k - 1, states.size() - 2);
+            };
+            const std::size_t i = segment(t1), j = segment(t2);
+            if (j <= i)
+                continue;
+            const auto point = [&](std::size_t k, double t, ompl::base::State *out) {
+                const double length = at[k + 1] - at[k];
+                si_->getStateSpace()->interpolate(states[k], states[k + 1], length > 0.0 ? (t - at[k]) / length : 0.0,
+                                                  out);
+            };
+            point(i, t1, a);
+            point(j, t2, b);
+            // The cost of what the shortcut replaces: a to state i + 1, on to state j, then to b.
+            ompl::base::Cost replaced = objective_->motionCost(a, states[i + 1]);
+            for (std::size_t k = i + 1; k < j; ++k)
+                replaced = objective_->combineCosts(replaced, objective_->motionCost(states[k], states[k + 1]));
+            replaced = objective_->combineCosts(replaced, objective_->motionCost(states[j], b));
+            if (!objective_->isCostBetterThan(objective_->motionCost(a, b), replaced) || !si_->checkMotion(a, b))
+                continue;
+            // States i + 1 .. j give way to a and b (which lie on certified segments, so they are valid).
+            for (std::size_t k = i + 1; k <= j; ++k)
+                si_->freeState(states[k]);
+            states.erase(states.begin() + static_cast<long>(i) + 1, states.begin() + static_cast<long>(j) + 1);
+            states.insert(states.begin() + static_cast<long>(i) + 1, {si_->cloneState(a), si_->cloneState(b)});
+            changed = true;
+        }
+        si_->freeState(a);
+        si_->freeState(b);
+        return changed;
+    }
+
+    void PathImprover::cutIntoSteps(const ompl::base::SpaceInformationPtr &si, ompl::geometric::PathGeometric &path,
+                                    double stepSize)
+    {
+        if (path.getStateCount() < 2)
+            return;
+        ompl::geometric::PathGeometric cut(si, path.getState(0));
+        std::vector<ompl::base::State *> pieces;
+        for (std::size_t i = 1; i < path.getStateCount(); ++i)
+        {
+            const ompl::base::State *a = path.getState(i - 1), *b = path.getState(i);
+            const unsigned int m =
+                std::max(1u, static_cast<unsigned int>(std::ceil(si->distance(a, b) / stepSize - 1e-9)));
+            bool accepted = true;
+            for (unsigned int p = 1; p <= m && accepted; ++p)
+            {
+                ompl::base::State *piece = si->allocState();
+                si->getStateSpace()->interpolate(a, b, static_cast<double>(p) / m, piece);
+                accepted = si->checkMotion(pieces.empty() ? a : pieces.back(), piece);
+                pieces.push_back(piece);
+            }
+            if (!accepted)
+            {
+                for (ompl::base::State *piece : pieces)
+                    si->freeState(piece);
+                pieces.assign(1, si->cloneState(b));
+            }
+            for (ompl::base::State *piece : pieces)
+            {
+                si->enforceBounds(piece);
+                cut.append(piece);
+                si->freeState(piece);
+            }
+            pieces.clear();
+        }
+        path = cut;
+    }
+}  // namespace twinmcs
