@@ -160,11 +160,12 @@ namespace twinmcs
         if (!context_.command.empty())
             out << "Command: `" << context_.command << "`\n\n";
         out << "A run succeeds when its plan is exact and the independent validator (`twinmcs validate`'s "
-               "PlanValidator) accepts it. Planning time is over all runs; path traveled, turns, steps, deviation "
-               "and overall performance (the paper's Eq. 16: 3 steps + 2 turns + path) are over the successful "
-               "runs, per pair. Values are mean ± sample standard deviation (n - 1); a single value is shown "
-               "alone, – means no value. runs.csv has every run, benchmark.log the same runs for "
-               "ompl_benchmark_statistics and Planner Arena.\n\n";
+               "PlanValidator) accepts it. Planning time is over all runs; the time to the first exact plan (the "
+               "plan file's first_exact_time, from the start of planning, before any improvement of the path) is "
+               "over the successful runs, and so are, per pair, path traveled, turns, steps, deviation and overall "
+               "performance (the paper's Eq. 16: 3 steps + 2 turns + path). Values are mean ± sample standard "
+               "deviation (n - 1); a single value is shown alone, – means no value. runs.csv has every run, "
+               "benchmark.log the same runs for ompl_benchmark_statistics and Planner Arena.\n\n";
 
         out << scenarioSection() << overrunSection() << paperTable(true) << paperTable(false);
 
@@ -189,10 +190,10 @@ namespace twinmcs
             if (!scenario.pairNames.empty())
                 out << ", " << scenario.pairNames.size() << " pair(s)";
             out << "\n\n";
-            out << "| planner | runs | success | planning time (s) | pair";
+            out << "| planner | runs | success | planning time (s) | first exact plan (s) | pair";
             for (const BenchMetric metric : kScenarioMetrics)
                 out << " | " << metricLabel(metric);
-            out << " |\n|---|---|---|---|---";
+            out << " |\n|---|---|---|---|---|---";
             for (std::size_t i = 0; i < kScenarioMetrics.size(); ++i)
                 out << "|---";
             out << "|\n";
@@ -203,9 +204,13 @@ namespace twinmcs
                 });
                 if (runs.empty())
                     continue;
-                std::vector<double> times;
+                std::vector<double> times, firstExactTimes;
                 for (const RunRecord *run : runs)
+                {
                     times.push_back(run->outcome().planningTime);
+                    if (run->succeeded() && run->outcome().firstExactTime)
+                        firstExactTimes.push_back(*run->outcome().firstExactTime);
+                }
                 const auto successes = std::count_if(runs.begin(), runs.end(),
                                                      [](const RunRecord *r) { return r->succeeded(); });
                 const std::string success =
@@ -216,9 +221,10 @@ namespace twinmcs
                 {
                     if (k == 0)
                         out << "| " << planner << " | " << outcomesText(runs) << " | " << success << " | "
-                            << statText(SampleStatistics::of(times), 3);
+                            << statText(SampleStatistics::of(times), 3) << " | "
+                            << statText(SampleStatistics::of(firstExactTimes), 3);
                     else
-                        out << "| | | | ";
+                        out << "| | | | | ";
                     out << " | " << (k < scenario.pairNames.size() ? scenario.pairNames[k] : "–");
                     for (const BenchMetric metric : kScenarioMetrics)
                         out << " | " << statText(SampleStatistics::of(successfulValues(runs, metric, k)),

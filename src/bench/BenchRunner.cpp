@@ -440,9 +440,19 @@ namespace twinmcs
                 {
                     out.pairs = pairMetrics(validator.scenario(), *plan);
                     // The planner's evaluation count, written by planScenario into every pair's metrics.
+                    // For exact plans, the times of the first exact and of the final path, written the same way
+                    // (the plan reader only checks that metrics are finite; a negative time is not taken).
                     for (const auto &[pair, figures] : plan->metrics)
+                    {
                         if (const auto it = figures.find("fitness_evaluations"); it != figures.end())
                             out.fitnessEvaluations = static_cast<std::uint64_t>(it->second);
+                        if (out.status != RunStatus::Exact)
+                            continue;
+                        if (const auto it = figures.find("first_exact_time"); it != figures.end() && it->second >= 0.0)
+                            out.firstExactTime = it->second;
+                        if (const auto it = figures.find("final_time"); it != figures.end() && it->second >= 0.0)
+                            out.finalTime = it->second;
+                    }
                     try
                     {
                         const std::vector<Violation> violations = validator.validate(*plan);

@@ -85,6 +85,8 @@ namespace twinmcs
             for (const PairRunMetrics &pair : out.pairs)
                 length += pair.pathLength;
             p["solution length REAL"] = hasPlan && !out.pairs.empty() ? formatShortest(length) : "";
+            p["time to first exact REAL"] = out.firstExactTime ? formatShortest(*out.firstExactTime) : "";
+            p["final time REAL"] = out.finalTime ? formatShortest(*out.finalTime) : "";
             for (std::size_t k = 0; k < pairCount; ++k)
             {
                 const bool has = k < out.pairs.size();

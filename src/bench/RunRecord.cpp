@@ -86,6 +86,10 @@ namespace twinmcs
         requireNonNegative(outcome_.wallTime, "wall_time");
         if (outcome_.memoryMb)
             requireNonNegative(*outcome_.memoryMb, "memory");
+        if (outcome_.firstExactTime)
+            requireNonNegative(*outcome_.firstExactTime, "first_exact_time");
+        if (outcome_.finalTime)
+            requireNonNegative(*outcome_.finalTime, "final_time");
         for (const PairRunMetrics &pair : outcome_.pairs)
         {
             requireNonNegative(pair.pathLength, pair.name + " path_length");
@@ -96,6 +100,9 @@ namespace twinmcs
         if (outcome_.validated && !hasPlan)
             throw ompl::Exception("RunRecord", std::string("a ") + toString(outcome_.status) +
                                                    " run has no plan to validate");
+        if ((outcome_.firstExactTime || outcome_.finalTime) && outcome_.status != RunStatus::Exact)
+            throw ompl::Exception("RunRecord", std::string("a ") + toString(outcome_.status) +
+                                                   " run has no exact path to time");
     }
 
     bool RunRecord::succeeded() const

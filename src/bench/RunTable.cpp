@@ -40,10 +40,11 @@ namespace twinmcs
 
     std::vector<std::string> RunTable::columns() const
     {
-        std::vector<std::string> names = {"scenario",  "scenario_file", "obstacles",  "dynamic",   "planner",
-                                          "seed",      "status",        "validated",  "planning_time",
-                                          "wall_time", "time_limit",    "exit_code",  "signal",    "killed",
-                                          "memory_mb", "fitness_evaluations"};
+        std::vector<std::string> names = {"scenario",      "scenario_file", "obstacles",  "dynamic",
+                                          "planner",       "seed",          "status",     "validated",
+                                          "planning_time", "wall_time",     "time_limit", "exit_code",
+                                          "signal",        "killed",        "memory_mb",  "fitness_evaluations",
+                                          "first_exact_time", "final_time"};
         for (std::size_t k = 0; k < pairGroups_; ++k)
             for (const char *column : kPairColumns)
                 names.push_back("pair" + std::to_string(k + 1) + "_" + column);
@@ -79,7 +80,9 @@ namespace twinmcs
                 o.signal ? std::to_string(*o.signal) : "",
                 yesNo(o.killed),
                 o.memoryMb ? formatShortest(*o.memoryMb) : "",
-                o.fitnessEvaluations ? std::to_string(*o.fitnessEvaluations) : ""};
+                o.fitnessEvaluations ? std::to_string(*o.fitnessEvaluations) : "",
+                o.firstExactTime ? formatShortest(*o.firstExactTime) : "",
+                o.finalTime ? formatShortest(*o.finalTime) : ""};
             for (std::size_t k = 0; k < pairGroups_; ++k)
             {
                 if (k < o.pairs.size())

@@ -203,9 +203,11 @@ namespace twinmcs
                 out << "Iteration budget: " << a.iterations << " per run (--iterations).\n";
             out << "Run properties: time = planning_time (s), wall time = the child process (s), memory = its peak "
                    "resident memory (MB); status: error = ABORT, crash = CRASH; solution length = sum over the pairs "
-                   "of path_length (px); correct solution = accepted by the independent PlanValidator; pair k ... = "
-                   "the plan's metrics of the k-th pair of the scenario (performance = Eq. 16: 3 steps + 2 turns + "
-                   "path); fitness evaluations are empty as plan files do not carry them.\n";
+                   "of path_length (px); correct solution = accepted by the independent PlanValidator; time to "
+                   "first exact and final time = the plan's first_exact_time and final_time (s, exact plans); "
+                   "pair k ... = the plan's metrics of the k-th pair of the scenario (performance = Eq. 16: 3 steps "
+                   "+ 2 turns + path); fitness evaluations = the plan's fitness_evaluations, for the planners that "
+                   "count them.\n";
             return out.str();
         }
 

@@ -80,4 +80,13 @@ namespace twinmcs
         out.pairs = std::move(pairs);
         return RunRecord(std::move(spec), std::move(out));
     }
+
+    /** `record` with the times of its first exact path and of its final path, s (an exact run's). */
+    inline RunRecord withTimes(const RunRecord &record, double firstExact, double finalTime)
+    {
+        RunOutcome out = record.outcome();
+        out.firstExactTime = firstExact;
+        out.finalTime = finalTime;
+        return RunRecord(record.spec(), std::move(out));
+    }
 }  // namespace twinmcs

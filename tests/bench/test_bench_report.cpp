@@ -7,8 +7,11 @@
 #include <twinmcs/bench/BenchReport.h>
 #include <twinmcs/bench/BenchStatistics.h>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <string>
+#include <vector>
 
 using namespace twinmcs;
 
@@ -19,16 +22,19 @@ namespace
     const TestScenario kDynamic8{"paper-dynamic-8", 8, true};
 
     // twin-mcs on paper-static-8, seeds 1-3: pair1 turns 6, 8, 13, path 100, 110, 120, steps 10, 10, 13;
-    // pair2 turns 10, 12, 14; planning time 0.5, 0.7, 0.9 s. rrtconnect: one exact run and one timeout.
-    // cs on the dynamic scenario: two timeouts.
+    // pair2 turns 10, 12, 14; planning time 0.5, 0.7, 0.9 s; first exact plan after 0.25, 0.375, 0.5 s.
+    // rrtconnect: one exact run (without the times) and one timeout. cs on the dynamic scenario: two timeouts.
     std::vector<RunRecord> handMadeRuns()
     {
-        return {makeRecord(kStatic8, "twin-mcs", 1, RunStatus::Exact,
-                           {pairOf("pair1", 100.0, 10, 6, 2.0), pairOf("pair2", 200.0, 20, 10, 4.0)}, 0.5),
-                makeRecord(kStatic8, "twin-mcs", 2, RunStatus::Exact,
-                           {pairOf("pair1", 110.0, 10, 8, 4.0), pairOf("pair2", 210.0, 20, 12, 4.0)}, 0.7),
-                makeRecord(kStatic8, "twin-mcs", 3, RunStatus::Exact,
-                           {pairOf("pair1", 120.0, 13, 13, 6.0), pairOf("pair2", 220.0, 26, 14, 4.0)}, 0.9),
+        return {withTimes(makeRecord(kStatic8, "twin-mcs", 1, RunStatus::Exact,
+                                     {pairOf("pair1", 100.0, 10, 6, 2.0), pairOf("pair2", 200.0, 20, 10, 4.0)}, 0.5),
+                          0.25, 0.5),
+                withTimes(makeRecord(kStatic8, "twin-mcs", 2, RunStatus::Exact,
+                                     {pairOf("pair1", 110.0, 10, 8, 4.0), pairOf("pair2", 210.0, 20, 12, 4.0)}, 0.7),
+                          0.375, 0.7),
+                withTimes(makeRecord(kStatic8, "twin-mcs", 3, RunStatus::Exact,
+                                     {pairOf("pair1", 120.0, 13, 13, 6.0), pairOf("pair2", 220.0, 26, 14, 4.0)}, 0.9),
+                          0.5, 0.9),
                 makeRecord(kStatic8, "rrtconnect", 1, RunStatus::Exact,
                            {pairOf("pair1", 90.0, 4, 2, 1.0), pairOf("pair2", 95.0, 5, 3, 1.5)}, 0.1),
                 makeRecord(kStatic8, "rrtconnect", 2, RunStatus::Timeout, {}, 5.25),
@@ -44,6 +50,46 @@ namespace
         const std::size_t at = text.find("\n| " + first + " |", from);
         BOOST_REQUIRE_MESSAGE(at != std::string::npos, "no row " + first + " after " + heading);
         return text.substr(at + 1, text.find('\n', at + 1) - at - 1);
+    }
+
+    // The cells of a Markdown table row, trimmed.
+    std::vector<std::string> cellsOf(const std::string &row)
+    {
+        std::vector<std::string> cells;
+        std::size_t from = row.find('|');
+        BOOST_REQUIRE(from != std::string::npos);
+        for (std::size_t to = row.find('|', from + 1); to != std::string::npos; from = to, to = row.find('|', from + 1))
+        {
+            std::string cell = row.substr(from + 1, to - from - 1);
+            cell.erase(0, cell.find_first_not_of(' '));
+            cell.erase(cell.find_last_not_of(' ') + 1);
+            cells.push_back(cell);
+        }
+        return cells;
+    }
+
+    // The rows of the first Markdown table after `heading`, its header row first and without the separator row.
+    std::vector<std::string> tableAfter(const std::string &text, const std::string &heading)
+    {
+        const std::size_t from = text.find(heading);
+        BOOST_REQUIRE(from != std::string::npos);
+        std::size_t at = text.find("\n|", from);
+        BOOST_REQUIRE(at != std::string::npos);
+        std::vector<std::string> rows;
+        for (++at; at < text.size() && text[at] == '|'; at = text.find('\n', at) + 1)
+        {
+            const std::string row = text.substr(at, text.find('\n', at) - at);
+            if (row.rfind("|---", 0) != 0)
+                rows.push_back(row);
+        }
+        return rows;
+    }
+
+    std::size_t indexOf(const std::vector<std::string> &cells, const std::string &name)
+    {
+        const auto it = std::find(cells.begin(), cells.end(), name);
+        BOOST_REQUIRE_MESSAGE(it != cells.end(), "no column " + name);
+        return static_cast<std::size_t>(it - cells.begin());
     }
 }  // namespace
 
@@ -80,6 +126,55 @@ BOOST_AUTO_TEST_CASE(per_scenario_rows_give_mean_and_sample_standard_deviation)
     BOOST_TEST(cs.find("0/2 (0 %)") != std::string::npos, cs);
     BOOST_TEST(cs.find("| – | – |") != std::string::npos, cs);
     BOOST_TEST(text.find("### paper-dynamic-8: 8 obstacles, dynamic") != std::string::npos);
+}
+
+BOOST_AUTO_TEST_CASE(the_first_exact_plan_column_follows_planning_time_on_every_row)
+{
+    const std::string text = BenchReport(handMadeRuns(), {}).markdown();
+    BOOST_TEST(text.find("the plan file's first_exact_time") != std::string::npos);
+    const std::vector<std::string> rows = tableAfter(text, "### paper-static-8");
+    // Header, then two rows (one per pair) for each of twin-mcs and rrtconnect.
+    BOOST_TEST_REQUIRE(rows.size() == 5u);
+    const std::vector<std::string> header = cellsOf(rows[0]);
+    const std::size_t first = indexOf(header, "first exact plan (s)");
+    BOOST_TEST(first == indexOf(header, "planning time (s)") + 1);
+    BOOST_TEST(indexOf(header, "pair") == first + 1);
+    for (const std::string &row : rows)
+        BOOST_TEST(cellsOf(row).size() == header.size(), row);
+    // The separator row has as many columns too.
+    const std::size_t separator = text.find("|---", text.find("### paper-static-8"));
+    const std::string dashes = text.substr(separator, text.find('\n', separator) - separator);
+    BOOST_TEST(cellsOf(dashes).size() == header.size(), dashes);
+
+    const std::vector<std::string> twin = cellsOf(rows[1]), twinPair2 = cellsOf(rows[2]);
+    BOOST_TEST(twin[0] == "twin-mcs");
+    // 0.25, 0.375, 0.5: mean 0.375, sample sd 0.125.
+    BOOST_TEST(twin[first] == "0.375 ± 0.125");
+    // The continuation row of pair2 leaves every run-level cell empty.
+    for (std::size_t c = 0; c <= first; ++c)
+        BOOST_TEST(twinPair2[c] == "", "column " << header[c]);
+    BOOST_TEST(twinPair2[first + 1] == "pair2");
+    // rrtconnect's successful run reports no time: no value.
+    const std::vector<std::string> rrt = cellsOf(rows[3]);
+    BOOST_TEST(rrt[0] == "rrtconnect");
+    BOOST_TEST(rrt[first] == "–");
+    BOOST_TEST(rrt[first + 1] == "pair1");
+}
+
+BOOST_AUTO_TEST_CASE(the_first_exact_plan_is_over_the_successful_runs_only)
+{
+    RunRecord refused = withTimes(makeRecord(kStatic8, "rrt", 2, RunStatus::Exact, {pairOf("pair1", 90, 4, 2, 1)}, 3.0),
+                                  2.0, 3.0);
+    RunOutcome out = refused.outcome();
+    out.validated = false;
+    const std::vector<RunRecord> runs = {
+        withTimes(makeRecord(kStatic8, "rrt", 1, RunStatus::Exact, {pairOf("pair1", 90, 4, 2, 1)}, 1.0), 0.5, 1.0),
+        RunRecord(refused.spec(), out)};
+    const std::vector<std::string> rows = tableAfter(BenchReport(runs, {}).markdown(), "### paper-static-8");
+    BOOST_TEST_REQUIRE(rows.size() == 2u);
+    const std::size_t first = indexOf(cellsOf(rows[0]), "first exact plan (s)");
+    // The run the validator refused does not count: seed 1's value alone.
+    BOOST_TEST(cellsOf(rows[1])[first] == "0.500");
 }
 
 BOOST_AUTO_TEST_CASE(paper_tables_put_our_means_next_to_the_published_values)

@@ -23,7 +23,9 @@ namespace
 {
     // A stand-in for `twinmcs plan`: it behaves as its --planner says. "waiter" writes a timeout plan after
     // (4 - seed) / 10 s and exits 3, "liar" writes it but exits 0, "stranger" writes one for seed 99,
-    // "usage" exits 2, "failer" exits 1, "segfault" is ended by SIGSEGV, "sleeper" sleeps for a minute.
+    // "usage" exits 2, "failer" exits 1, "segfault" is ended by SIGSEGV, "sleeper" sleeps for a minute;
+    // "timer" writes a plan of the straight path to the goal whose metrics carry first_exact_time and
+    // final_time 0.25: exact with 0.125 (seed 1), exact with -1 (seed 2), approximate with 0.125 (seed 3).
     const char *const kFakePlanner = R"sh(#!/bin/sh
 planner=""; seed=""; out=""; scenario="$2"
 while [ $# -gt 0 ]; do
@@ -36,7 +38,14 @@ while [ $# -gt 0 ]; do
 done
 echo "args for $planner seed $seed on $scenario" >&2
 plan() { printf '{"format":"twinmcs-plan/1","scenario":"open","planner":"%s","seed":%s,"status":"timeout","planning_time":0.25,"message":"no path","pairs":[],"metrics":{}}\n' "$planner" "$1" > "$out"; }
+timed() { printf '{"format":"twinmcs-plan/1","scenario":"open","planner":"%s","seed":%s,"status":"%s","planning_time":0.5,"pairs":[{"name":"pair1","waypoints":[[0,40,60,60,60],[30,480,330,500,330]]}],"metrics":{"pair1":{"path_length":516,"steps":1,"turns":0,"first_exact_time":%s,"final_time":0.25}}}\n' "$planner" "$seed" "$1" "$2" > "$out"; }
 case "$planner" in
+  timer)
+    case "$seed" in
+      1) timed exact 0.125; exit 0 ;;
+      2) timed exact -1; exit 0 ;;
+      *) timed approximate 0.125; exit 3 ;;
+    esac ;;
   waiter) sleep "0.$((4 - seed))"; plan "$seed"; exit 3 ;;
   liar) plan "$seed"; exit 0 ;;
   stranger) plan 99; exit 3 ;;
@@ -142,6 +151,31 @@ BOOST_AUTO_TEST_CASE(exits_without_a_matching_plan_are_errors_or_crashes)
     BOOST_TEST(r[4].outcome().message.find("seed 99") != std::string::npos);
 }
 
+BOOST_AUTO_TEST_CASE(the_times_of_exact_plans_are_read_from_their_metrics)
+{
+    const TempDir dir("bench-runner");
+    BenchRunnerOptions options;
+    options.executable = fakePlanner(dir);
+    options.directory = dir.path();
+    const BenchRunner runner({loadScenario("scenarios/open.yaml")}, options);
+    const std::vector<RunRecord> r = runner.run({specOf("timer", 1), specOf("timer", 2), specOf("timer", 3)});
+    BOOST_TEST_REQUIRE(r.size() == 3u);
+    BOOST_TEST_REQUIRE(statusOf(r[0]) == "exact", r[0].outcome().message);
+    BOOST_TEST(r[0].outcome().planningTime == 0.5);
+    BOOST_TEST_REQUIRE(r[0].outcome().firstExactTime.has_value());
+    BOOST_TEST(*r[0].outcome().firstExactTime == 0.125);
+    BOOST_TEST_REQUIRE(r[0].outcome().finalTime.has_value());
+    BOOST_TEST(*r[0].outcome().finalTime == 0.25);
+    // A negative time is not a time: left out, the other one kept.
+    BOOST_TEST_REQUIRE(statusOf(r[1]) == "exact", r[1].outcome().message);
+    BOOST_TEST(!r[1].outcome().firstExactTime.has_value());
+    BOOST_TEST(r[1].outcome().finalTime.value_or(-1.0) == 0.25);
+    // An approximate plan has no exact path to time.
+    BOOST_TEST_REQUIRE(statusOf(r[2]) == "approximate", r[2].outcome().message);
+    BOOST_TEST(!r[2].outcome().firstExactTime.has_value());
+    BOOST_TEST(!r[2].outcome().finalTime.has_value());
+}
+
 BOOST_AUTO_TEST_CASE(a_child_past_its_deadline_is_killed_and_counted_as_a_timeout)
 {
     const TempDir dir("bench-runner");
@@ -183,6 +217,12 @@ BOOST_AUTO_TEST_CASE(the_real_planner_gives_validated_plans_with_pair_metrics)
     BOOST_TEST(pair.performance == 3.0 * pair.steps + 2.0 * pair.turns + pair.pathLength,
                boost::test_tools::tolerance(1e-9));
     BOOST_TEST(r[0].outcome().planningTime <= r[0].outcome().wallTime);
+    // The exact plan reports when its first exact path came and when its final one did, within planning.
+    BOOST_TEST_REQUIRE(r[0].outcome().firstExactTime.has_value());
+    BOOST_TEST_REQUIRE(r[0].outcome().finalTime.has_value());
+    BOOST_TEST(*r[0].outcome().firstExactTime >= 0.0);
+    BOOST_TEST(*r[0].outcome().finalTime >= *r[0].outcome().firstExactTime);
+    BOOST_TEST(*r[0].outcome().finalTime <= r[0].outcome().planningTime);
 }
 
 BOOST_AUTO_TEST_CASE(bad_options_and_unknown_scenarios_are_refused)

@@ -48,8 +48,9 @@ namespace
 
     std::vector<RunRecord> testRuns()
     {
-        return {makeRecord(kStatic8, "rrtconnect", 1, RunStatus::Exact,
-                           {pairOf("pair1", 100.0, 5, 2, 1.0), pairOf("pair2", 110.0, 6, 3, 2.0)}, 0.25),
+        return {withTimes(makeRecord(kStatic8, "rrtconnect", 1, RunStatus::Exact,
+                                     {pairOf("pair1", 100.0, 5, 2, 1.0), pairOf("pair2", 110.0, 6, 3, 2.0)}, 0.25),
+                          0.125, 0.1875),
                 makeRecord(kStatic8, "rrtconnect", 2, RunStatus::Crash, {}, 0.5),
                 makeRecord(kStatic8, "twin-mcs", 1, RunStatus::Approximate,
                            {pairOf("pair1", 300.0, 30, 12, 9.0), pairOf("pair2", 310.0, 31, 11, 8.0)}, 1.5),
@@ -145,6 +146,7 @@ BOOST_AUTO_TEST_CASE(each_planner_block_lists_its_properties_and_one_line_per_ru
         for (const std::string name :
              {"time REAL", "memory REAL", "status ENUM", "solved BOOLEAN", "approximate solution BOOLEAN",
               "solution length REAL", "correct solution BOOLEAN", "seed INTEGER", "wall time REAL",
+              "time to first exact REAL", "final time REAL",
               "pair 1 path length REAL", "pair 1 steps INTEGER", "pair 1 turns INTEGER", "pair 1 deviation REAL",
               "pair 1 performance REAL", "pair 2 performance REAL"})
             BOOST_TEST((std::find(names.begin(), names.end(), name) != names.end()), planner << ": " << name);
@@ -179,16 +181,22 @@ BOOST_AUTO_TEST_CASE(each_planner_block_lists_its_properties_and_one_line_per_ru
             BOOST_TEST(cell(0, "solution length REAL") == "210");
             BOOST_TEST(cell(0, "pair 2 steps INTEGER") == "6");
             BOOST_TEST(cell(0, "pair 1 performance REAL") == "119");
+            BOOST_TEST(cell(0, "time to first exact REAL") == "0.125");
+            BOOST_TEST(cell(0, "final time REAL") == "0.1875");
             BOOST_TEST(cell(1, "status ENUM") == "7");  // CRASH
             BOOST_TEST(cell(1, "solved BOOLEAN") == "0");
             BOOST_TEST(cell(1, "approximate solution BOOLEAN") == "");
             BOOST_TEST(cell(1, "pair 1 path length REAL") == "");
+            BOOST_TEST(cell(1, "time to first exact REAL") == "");
+            BOOST_TEST(cell(1, "final time REAL") == "");
         }
         else
         {
             BOOST_TEST(cell(0, "status ENUM") == "5");  // APPROXIMATE_SOLUTION
             BOOST_TEST(cell(0, "approximate solution BOOLEAN") == "1");
             BOOST_TEST(cell(0, "fitness evaluations INTEGER") == "");
+            BOOST_TEST(cell(0, "time to first exact REAL") == "");
+            BOOST_TEST(cell(0, "final time REAL") == "");
             BOOST_TEST(cell(1, "status ENUM") == "4");  // TIMEOUT
         }
     }
@@ -255,12 +263,14 @@ BOOST_AUTO_TEST_CASE(ompl_benchmark_statistics_loads_every_run)
         "print(c.execute('select count(*) from runs').fetchone()[0], "
         "c.execute('select count(*) from runs where pair_1_steps is null').fetchone()[0], "
         "c.execute('select count(*) from plannerConfigs').fetchone()[0], "
-        "c.execute('select version from experiments').fetchone()[0])\" '" +
+        "c.execute('select version from experiments').fetchone()[0], "
+        "c.execute('select count(*) from runs where time_to_first_exact is not null').fetchone()[0], "
+        "c.execute('select sum(final_time) from runs').fetchone()[0])\" '" +
         db + "' > '" + dir.file("query.txt") + "'";
     BOOST_TEST_REQUIRE(std::system(query.c_str()) == 0);
     std::ifstream in(dir.file("query.txt"));
     std::string result;
     std::getline(in, result);
-    // 5 runs, of which the crash and the timeout have no pair figures; 3 planner blocks.
-    BOOST_TEST(result == "5 2 3 OMPL 1.5.2");
+    // 5 runs, of which the crash and the timeout have no pair figures; 3 planner blocks; one run with the times.
+    BOOST_TEST(result == "5 2 3 OMPL 1.5.2 1 0.1875");
 }

@@ -69,7 +69,7 @@ namespace
             const std::vector<std::string> cells = split(row + ",", ',');
             for (std::size_t i = 0; i < header.size() && i < cells.size(); ++i)
                 if (header[i] != "planning_time" && header[i] != "wall_time" && header[i] != "memory_mb" &&
-                    header[i] != "log")
+                    header[i] != "first_exact_time" && header[i] != "final_time" && header[i] != "log")
                     out += cells[i] + ",";
             out += "\n";
         }
@@ -98,8 +98,9 @@ BOOST_AUTO_TEST_CASE(two_planners_two_seeds_two_scenarios)
         return static_cast<std::size_t>(it - header.begin());
     };
     for (const std::string name : {"scenario", "planner", "seed", "status", "planning_time", "validated", "wall_time",
-                                   "time_limit", "pair1_path_length", "pair1_steps", "pair1_turns", "pair1_deviation",
-                                   "pair1_performance", "pair2_path_length", "pair2_performance"})
+                                   "time_limit", "first_exact_time", "final_time", "pair1_path_length", "pair1_steps",
+                                   "pair1_turns", "pair1_deviation", "pair1_performance", "pair2_path_length",
+                                   "pair2_performance"})
         column(name);
     const std::vector<std::string> expected = {"paper-static-8,rrtconnect,1",  "paper-static-8,rrtconnect,2",
                                                "paper-static-8,twin-mcs,1",    "paper-static-8,twin-mcs,2",
@@ -114,6 +115,14 @@ BOOST_AUTO_TEST_CASE(two_planners_two_seeds_two_scenarios)
         BOOST_TEST(cells[column("validated")] == "yes", rows[r + 1]);
         BOOST_TEST(cells[column("time_limit")] == "60");
         BOOST_TEST(!cells[column("pair2_steps")].empty());
+        // Exact plans carry the times of their first exact and final paths, in that order, within planning.
+        BOOST_TEST_REQUIRE(!cells[column("first_exact_time")].empty(), rows[r + 1]);
+        BOOST_TEST_REQUIRE(!cells[column("final_time")].empty(), rows[r + 1]);
+        const double firstExact = std::stod(cells[column("first_exact_time")]);
+        const double finalTime = std::stod(cells[column("final_time")]);
+        BOOST_TEST(firstExact >= 0.0, rows[r + 1]);
+        BOOST_TEST(finalTime >= firstExact, rows[r + 1]);
+        BOOST_TEST(finalTime <= std::stod(cells[column("planning_time")]), rows[r + 1]);
     }
 
     // report.md with the paper's tables, and the figures.
@@ -121,6 +130,7 @@ BOOST_AUTO_TEST_CASE(two_planners_two_seeds_two_scenarios)
     BOOST_TEST(report.find("## Table 1: Number of turns") != std::string::npos);
     BOOST_TEST(report.find("## Table 2: Number of steps") != std::string::npos);
     BOOST_TEST(report.find("| ICFA (icfa) | not run (paper 9)") != std::string::npos);
+    BOOST_TEST(report.find("| planning time (s) | first exact plan (s) | pair |") != std::string::npos);
     for (const std::string figure : {"fig01-path-static.png", "fig03-turns-static.png", "fig05-steps-static.png",
                                      "fig07-deviation-static.png", "fig09-performance-static.png"})
     {
@@ -142,16 +152,17 @@ BOOST_AUTO_TEST_CASE(two_planners_two_seeds_two_scenarios)
             "python3 -c \"import sqlite3, sys; c = sqlite3.connect(sys.argv[1]); print("
             "c.execute('select count(*) from runs').fetchone()[0], "
             "c.execute('select count(*) from experiments').fetchone()[0], "
-            "c.execute('select count(*) from runs where solved = 1 and correct_solution = 1').fetchone()[0])\" ";
+            "c.execute('select count(*) from runs where solved = 1 and correct_solution = 1').fetchone()[0], "
+            "c.execute('select count(*) from runs where final_time >= time_to_first_exact').fetchone()[0])\" ";
         const std::string db = scratch.file("bench.db");
         outputOf(std::string(kStatistics) + " '" + out + "/benchmark.log' -d '" + db + "'", scratch.file("load.txt"));
-        BOOST_TEST(outputOf(count + "'" + db + "'", scratch.file("count.txt")) == "8 1 8");
+        BOOST_TEST(outputOf(count + "'" + db + "'", scratch.file("count.txt")) == "8 1 8 8");
         // The per-scenario logs load together into one experiment per scenario.
         const std::string perScenario = scratch.file("experiments.db");
         outputOf(std::string(kStatistics) + " '" + out + "/experiments/paper-static-8.log' '" + out +
                      "/experiments/paper-static-10.log' -d '" + perScenario + "'",
                  scratch.file("load2.txt"));
-        BOOST_TEST(outputOf(count + "'" + perScenario + "'", scratch.file("count2.txt")) == "8 2 8");
+        BOOST_TEST(outputOf(count + "'" + perScenario + "'", scratch.file("count2.txt")) == "8 2 8 8");
     }
 
     // The same bench with one job gives the same runs in the same order.

@@ -26,10 +26,12 @@ namespace
         return (dir / name).string();
     }
 
-    // The plan text without its measured planning time, which is the only field allowed to differ.
+    // The plan text without its measured times (planning_time and the metrics first_exact_time and final_time),
+    // the only fields allowed to differ.
     std::string withoutTiming(const std::string &text)
     {
-        return std::regex_replace(text, std::regex("\"planning_time\":\\s*[-0-9.eE+]+"), "");
+        return std::regex_replace(text, std::regex("\"(planning_time|first_exact_time|final_time)\":\\s*[-0-9.eE+]+"),
+                                  "");
     }
 }  // namespace
 

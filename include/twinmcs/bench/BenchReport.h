@@ -28,9 +28,11 @@ namespace twinmcs
      * report.md: the summary of a bench in Markdown.
      *
      * - Per scenario (in the records' order) and planner: the outcomes, the success rate (exact plans that
-     *   PlanValidator accepted, RunRecord::succeeded()), planning time over all runs, and per pair path
-     *   traveled, turns, steps, deviation and overall performance (Eq. 16) over the successful runs, each as
-     *   "mean ± sample standard deviation" (a single value is shown alone).
+     *   PlanValidator accepted, RunRecord::succeeded()), planning time over all runs (s), the time to the
+     *   first exact plan (RunOutcome::firstExactTime, s) over the successful runs that report it, and per pair
+     *   path traveled, turns, steps, deviation and overall performance (Eq. 16) over the successful runs, each
+     *   as "mean ± sample standard deviation" (a single value is shown alone, "–" when there is none). Rows
+     *   after a planner's first, one per further pair, leave the run-level cells empty.
      * - Per planner, the worst overrun of the time limit: the largest planning_time - time_limit and
      *   wall_time - time_limit over its runs, and how many runs the bench killed.
      * - The paper's Table 1 (turns) and Table 2 (steps) layout: rows MCS (twin-mcs), ICFA (icfa), CS (cs),

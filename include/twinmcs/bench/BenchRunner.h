@@ -49,8 +49,9 @@ namespace twinmcs
     /**
      * Runs bench runs as child processes, `twinmcs plan SCENARIO --planner P --seed S --time-limit T --out
      * PLAN.json [--param K=V ...] [--iterations N]`, at most `jobs` at once (fork/exec and wait4), and reads
-     * each outcome from the child's exit status and plan file (readPlanFile): status, planning_time and the
-     * per-pair metrics; exact and approximate plans are checked with the independent PlanValidator. A child
+     * each outcome from the child's exit status and plan file (readPlanFile): status, planning_time, the
+     * per-pair metrics and, for exact plans, the metrics keys first_exact_time and final_time (s, taken when
+     * >= 0); exact and approximate plans are checked with the independent PlanValidator. A child
      * that exits 2 without a plan is an `error`; one that exits otherwise without a readable plan file, whose
      * exit status does not match its plan's status, whose plan belongs to another run, or that a signal ends,
      * is a `crash`; one that outlives the kill deadline is killed and recorded as a `timeout` with its wall

@@ -52,9 +52,11 @@ namespace twinmcs
      * (OMPL's PlannerStatus: error is ABORT, crash is CRASH), `solved BOOLEAN` (exact plan),
      * `approximate solution BOOLEAN` (runs with a plan), `solution length REAL` (sum over the pairs of
      * path_length, px), `correct solution BOOLEAN` (accepted by PlanValidator), `seed INTEGER`,
-     * `wall time REAL` (s), per pair k (1-based, the scenario's order) `pair k path length REAL`,
-     * `pair k steps INTEGER`, `pair k turns INTEGER`, `pair k deviation REAL`, `pair k performance REAL`, and,
-     * for planners that count them, `fitness evaluations INTEGER`. No progress properties are written.
+     * `wall time REAL` (s), `time to first exact REAL` and `final time REAL` (the plan's first_exact_time and
+     * final_time, s, for exact plans that report them), per pair k (1-based, the scenario's order)
+     * `pair k path length REAL`, `pair k steps INTEGER`, `pair k turns INTEGER`, `pair k deviation REAL`,
+     * `pair k performance REAL`, and, for planners that count them, `fitness evaluations INTEGER`. No progress
+     * properties are written.
      */
     class BenchmarkLogWriter
     {

@@ -94,6 +94,17 @@ namespace twinmcs
         std::optional<bool> validated;
         /** Fitness evaluations of the whole run, for planners that count them, if the plan reported them. */
         std::optional<std::uint64_t> fitnessEvaluations;
+        /**
+         * For exact plans that report it: time from the start of the child's planning call to its first exact
+         * path, s (the plan's metrics key `first_exact_time`, finite and >= 0); empty otherwise.
+         */
+        std::optional<double> firstExactTime;
+        /**
+         * For exact plans that report it: time from the start of the child's planning call to its final path,
+         * after any anytime improvement or simplification, s (the plan's metrics key `final_time`, finite and
+         * >= 0); empty otherwise.
+         */
+        std::optional<double> finalTime;
         /** Per pair of the plan, in the scenario's pair order; empty without a plan. */
         std::vector<PairRunMetrics> pairs;
         /** Why, for anything but an exact plan (the plan's message, or what the bench saw). */
@@ -110,9 +121,11 @@ namespace twinmcs
     public:
         /**
          * @throws ompl::Exception if the scenario name is not a valid name, the planner name is empty, the
-         *         seed is 0, the time limit is not finite and positive, a time or the memory is negative or not
-         *         finite, a pair's figures are not finite or its path length is negative, or a validation
-         *         result is given for a status without a plan (neither exact nor approximate).
+         *         seed is 0, the time limit is not finite and positive, a time (the first exact and the final
+         *         time included, when present) or the memory is negative or not finite, a pair's figures are
+         *         not finite or its path length is negative, a validation result is given for a status without
+         *         a plan (neither exact nor approximate), or a first exact or final time is given for a run that
+         *         is not exact.
          */
         RunRecord(RunSpec spec, RunOutcome outcome);
 

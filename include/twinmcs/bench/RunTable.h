@@ -14,10 +14,13 @@ namespace twinmcs
      * scenario_file, obstacles, dynamic (yes/no), planner, seed, status (RunStatus spelling), validated (yes/no
      * for exact and approximate plans, empty otherwise), planning_time, wall_time and time_limit (s),
      * exit_code (empty if a signal ended the child), signal, killed (yes/no), memory_mb, fitness_evaluations,
-     * then for each pair k = 1..K (K the most pairs of any record) pairk_name, pairk_path_length (px),
-     * pairk_steps, pairk_turns, pairk_deviation (px) and pairk_performance (Eq. 16), and last message and
-     * log. Cells without a value are empty; numbers are written so that they read back exactly; text cells
-     * are quoted as RFC 4180 says when they hold a comma, a quote or a line break. Lines end with "\n".
+     * first_exact_time and final_time (s from the start of the child's planning call to its first exact path
+     * and to its final one, for exact plans that report them), then for each pair k = 1..K (K the most pairs
+     * of any record) pairk_name, pairk_path_length (px), pairk_steps, pairk_turns, pairk_deviation (px) and
+     * pairk_performance (Eq. 16), and last message and log. Cells without a value are empty; numbers are
+     * written so that they read back exactly; text cells are quoted as RFC 4180 says when they hold a comma, a
+     * quote or a line break. Lines end with "\n". Readers should find columns by name: new columns are added
+     * among the run-level ones.
      */
     class RunTable
     {
