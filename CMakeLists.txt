@@ -18,6 +18,7 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(TwinmcsDependencies)
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
+include(TwinmcsPrecompiled)
 include(TwinmcsComponent)
 if(TWINMCS_BUILD_TESTS)
   # Before any subdirectory, so that examples/ can register its smoke tests too.

@@ -26,6 +26,7 @@ function(twinmcs_add_component name)
   set_target_properties(${target}_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
   target_compile_features(${target}_objects PUBLIC cxx_std_17)
   target_compile_options(${target}_objects PRIVATE -Wall -Wextra)
+  twinmcs_use_pch(${target}_objects twinmcs_pch)
   target_include_directories(${target}_objects PUBLIC
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/state_spaces/include>)

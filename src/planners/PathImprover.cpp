@@ -49,7 +49,10 @@ namespace twinmcs
                 ++misses;
                 continue;
             }
-            misses = 0;
+            // A better path is kept; a round that gains less than kMinGain of the cost still counts as a miss, so
+            // that the improvement ends once it only polishes.
+            const bool small = std::abs(cost.value() - best.value()) < kMinGain * std::abs(best.value());
+            misses = small ? misses + 1 : 0;
             path = candidate;
             best = cost;
             ++found;
@@ -77,6 +80,16 @@ namespace twinmcs
             double t1 = rng.uniformReal(0.0, at.back()), t2 = rng.uniformReal(0.0, at.back());
             if (t1 > t2)
                 std::swap(t1, t2);
+            // A point near a state is that state (no new corner), as OMPL's snapToVertex does.
+            const double snap = kSnap * at.back();
+            const auto snapped = [&](double t) {
+                const auto k = std::lower_bound(at.begin(), at.end(), t);
+                if (k != at.end() && *k - t <= snap)
+                    return *k;
+                return k != at.begin() && t - *(k - 1) <= snap ? *(k - 1) : t;
+            };
+            t1 = snapped(t1);
+            t2 = snapped(t2);
             // The segments they fall on: i holds t1 (states i, i + 1), j holds t2; one segment is straight already.
             const auto segment = [&](double t) {
                 const std::size_t k = static_cast<std::size_t>(std::upper_bound(at.begin(), at.end(), t) - at.begin());
@@ -103,7 +116,12 @@ namespace twinmcs
             for (std::size_t k = i + 1; k <= j; ++k)
                 si_->freeState(states[k]);
             states.erase(states.begin() + static_cast<long>(i) + 1, states.begin() + static_cast<long>(j) + 1);
-            states.insert(states.begin() + static_cast<long>(i) + 1, {si_->cloneState(a), si_->cloneState(b)});
+            // A point that is a state already (snapped to it) is not added again.
+            auto at1 = states.begin() + static_cast<long>(i) + 1;
+            if (si_->distance(b, *at1) > kSame)
+                at1 = states.insert(at1, si_->cloneState(b));
+            if (si_->distance(a, states[i]) > kSame)
+                states.insert(at1, si_->cloneState(a));
             changed = true;
         }
         si_->freeState(a);
@@ -121,6 +139,9 @@ namespace twinmcs
         for (std::size_t i = 1; i < path.getStateCount(); ++i)
         {
             const ompl::base::State *a = path.getState(i - 1), *b = path.getState(i);
+            // A segment of no length adds nothing (plans need strictly increasing times).
+            if (!(si->distance(a, b) > kSame))
+                continue;
             const unsigned int m =
                 std::max(1u, static_cast<unsigned int>(std::ceil(si->distance(a, b) / stepSize - 1e-9)));
             bool accepted = true;

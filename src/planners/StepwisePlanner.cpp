@@ -211,8 +211,10 @@ namespace twinmcs
         // Candidates are kept every kRecordStride evaluations, up to candidate_samples a step.
         constexpr std::size_t kRecordStride = 64;
         problem.fitness = [&](const std::vector<double> &x) {
-            const double f = evaluate(x, current, scratch, strictMotion_);
-            if (recorded < candidateSamples_ && stepEvaluations % kRecordStride == 0)
+            bool decoded = false;
+            const double f = evaluate(x, current, scratch, strictMotion_, decoded);
+            // Only a decision that decoded leaves its state in scratch.
+            if (decoded && recorded < candidateSamples_ && stepEvaluations % kRecordStride == 0)
             {
                 candidates_.emplace_back(path_.size() - 1, si_->cloneState(scratch));
                 ++recorded;

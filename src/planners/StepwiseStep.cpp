@@ -219,10 +219,11 @@ namespace twinmcs
     }
 
     double StepwisePlanner::evaluate(const std::vector<double> &x, const ompl::base::State *current,
-                                     ompl::base::State *scratch, bool checkMotion) const
+                                     ompl::base::State *scratch, bool checkMotion, bool &decoded) const
     {
         const double infeasible = fitness_.getCollisionPenalty() + 1.0;
-        if (!decode(x, current, scratch))
+        decoded = decode(x, current, scratch);
+        if (!decoded)
             return infeasible;
         const double s = stepSize_;
         bool valid = si_->isValid(scratch);

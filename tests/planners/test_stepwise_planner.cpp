@@ -17,6 +17,7 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -277,4 +278,67 @@ BOOST_AUTO_TEST_CASE(an_optimiser_that_throws_leaves_nothing_allocated)
     planner.setup();
     BOOST_CHECK_THROW(planner.solve(5.0), std::runtime_error);
     planner.clear();
+}
+
+BOOST_AUTO_TEST_CASE(planner_data_records_only_candidates_that_decoded)
+{
+    // Every 128th evaluation from the first (half of the ones the planner records, every 64th) asks for no move
+    // at all, which a full step cannot decode; the others search at random.
+    class StandStillOften : public StepOptimizer
+    {
+    public:
+        const char *name() const override { return "stand-still-often"; }
+        StepResult minimize(const StepProblem &problem, ompl::RNG &rng,
+                            const ompl::base::PlannerTerminationCondition &) const override
+        {
+            StepResult result;
+            result.best = problem.initial;
+            result.fitness = std::numeric_limits<double>::infinity();
+            std::vector<double> x(problem.initial.size());
+            std::vector<double> centre(problem.initial.size());
+            for (std::size_t k = 0; k < x.size(); ++k)
+                centre[k] = 0.5 * (problem.lower[k] + problem.upper[k]);
+            for (std::size_t it = 0; it < 640; ++it)
+            {
+                for (std::size_t k = 0; k < x.size(); ++k)
+                    x[k] = it % 128 == 0 ? centre[k] : rng.uniformReal(problem.lower[k], problem.upper[k]);
+                const double f = problem.fitness(x);
+                ++result.evaluations;
+                if (f < result.fitness)
+                {
+                    result.fitness = f;
+                    result.best = x;
+                }
+            }
+            return result;
+        }
+    };
+    const ScenarioSetup setup(loadScenario("scenarios/open.yaml"));
+    StepwisePlanner planner(setup.spaceInformation(), "Stepwise", std::make_shared<StandStillOften>());
+    planner.setAnytime(false);
+    planner.setMaxSteps(5);
+    ompl::base::PlannerStatus status;
+    planWith(setup, planner, 30.0, status);
+    ompl::base::PlannerData data(setup.spaceInformation());
+    planner.getPlannerData(data);
+    // Each recorded candidate is one step from the state its step started at (the centre of the box is that
+    // state: a decision to stay, which does not decode).
+    std::size_t candidates = 0;
+    for (unsigned int v = 0; v < data.numVertices(); ++v)
+    {
+        if (data.getVertex(v).getTag() != 1)
+            continue;
+        ++candidates;
+        for (unsigned int from = 0; from < data.numVertices(); ++from)
+            if (data.edgeExists(from, v))
+            {
+                PairStateView::Poses a, b;
+                setup.view().read(data.getVertex(from).getState(), a);
+                setup.view().read(data.getVertex(v).getState(), b);
+                const double shift = std::max((b[0].robotI() - a[0].robotI()).norm(), (b[0].robotJ() - a[0].robotJ()).norm());
+                BOOST_TEST(shift <= planner.getStepSize() + 1e-6, "candidate " << v);
+                BOOST_TEST(shift > 0.0, "candidate " << v);
+            }
+    }
+    BOOST_TEST(candidates > 0u);
 }

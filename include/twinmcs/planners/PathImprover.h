@@ -32,7 +32,8 @@ namespace twinmcs
 
         /**
          * Improves `path` (valid; its first and last states stay) until `ptc` fires, the objective is satisfied
-         * by the best cost, or `patience` rounds in a row bring nothing better; `path` ends as the best. Each
+         * by the best cost, or `patience` rounds in a row bring nothing better (or less than kMinGain); `path`
+         * ends as the best. Each
          * better path is passed to `better` with its cost as it is found.
          * @return the number of better paths found.
          */
@@ -48,13 +49,21 @@ namespace twinmcs
                       ompl::RNG &rng) const;
 
         /**
-         * Cuts every segment of `path` into equal pieces no longer than `stepSize` in the space's distance, each
+         * Cuts every segment of `path` into equal pieces no longer than `stepSize` in the space's distance (a
+         * segment shorter than kSame is dropped), each
          * piece checked again with the motion validator (a segment whose pieces it does not accept is kept whole:
          * it accepted the segment). Every state is put back within the space's bounds (a goal sample may hold
          * its heading a rounding error past pi).
          */
         static void cutIntoSteps(const ompl::base::SpaceInformationPtr &si, ompl::geometric::PathGeometric &path,
                                  double stepSize);
+
+        /** A round that gains less than this fraction of the cost counts as a miss (its path is still kept). */
+        static constexpr double kMinGain = 1e-3;
+        /** Random points within this fraction of the path's length from a state are that state. */
+        static constexpr double kSnap = 0.01;
+        /** States nearer than this (in the space's distance) are one state: no segment joins them. */
+        static constexpr double kSame = 1e-9;
 
     private:
         ompl::base::SpaceInformationPtr si_;

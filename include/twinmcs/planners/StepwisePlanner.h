@@ -341,9 +341,12 @@ namespace twinmcs
         bool prepare(const ompl::base::State *start);
         /** Decodes a decision into `out`; false if the decision is infeasible before any check. */
         bool decode(const std::vector<double> &x, const ompl::base::State *current, ompl::base::State *out) const;
-        /** The fitness of decision x from `current` (decoded into scratch). */
+        /**
+         * The fitness of decision x from `current` (decoded into scratch); `decoded` tells whether scratch holds it
+         * (false when the decision does not decode: then scratch is stale).
+         */
         double evaluate(const std::vector<double> &x, const ompl::base::State *current, ompl::base::State *scratch,
-                        bool checkMotion) const;
+                        bool checkMotion, bool &decoded) const;
         /** Fills the box and initial decision of a step (and which pairs go straight to their goals). */
         void makeBox(const ompl::base::State *current, StepProblem &problem);
         /** One prioritised step of all pairs into `next`; false if the joint motion is not valid (a wait). */
