@@ -6,7 +6,14 @@
 # twinmcs_pch is position-independent like the components' objects, twinmcs_test_pch has the executables' default,
 # so the flags of every target that reuses one match the flags it was made with (GCC ignores a header made
 # with other flags, with a warning).
-option(TWINMCS_PRECOMPILED_HEADERS "Precompile OMPL's and Eigen's headers once and reuse them" ON)
+# The fuzzing build (TWINMCS_FUZZ) instruments its components with flags of their own, which a shared header
+# would not match: it goes without.
+if(TWINMCS_FUZZ)
+  set(twinmcs_pch_default OFF)
+else()
+  set(twinmcs_pch_default ON)
+endif()
+option(TWINMCS_PRECOMPILED_HEADERS "Precompile OMPL's and Eigen's headers once and reuse them" ${twinmcs_pch_default})
 
 set(TWINMCS_PRECOMPILED
   <algorithm> <cmath> <functional> <map> <memory> <string> <vector>
