@@ -24,6 +24,8 @@ cmake --build "$build" -j"${TWINMCS_BUILD_JOBS:-$(nproc)}"
 built=$SECONDS
 
 export ASAN_OPTIONS="detect_leaks=1:check_initialization_order=1:strict_string_checks=1"
+# Tests that repeat random trials run fewer of them here (tests/validity/test_cross_check.cpp: half).
+export TWINMCS_TEST_SCALE=0.5
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 # Leaks inside system libraries (cairo's and fontconfig's caches); see the file.
 export LSAN_OPTIONS="suppressions=$root/cmake/lsan.supp:print_suppressions=0"

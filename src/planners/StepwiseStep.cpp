@@ -47,6 +47,10 @@ namespace twinmcs
                 const Vec2 c[2] = {poses[k].robotI(), poses[k].robotJ()};
                 const Vec2 g[2] = {goalPoses_[k].robotI(), goalPoses_[k].robotJ()};
                 arrived_[k] = (c[0] - g[0]).norm() <= s && (c[1] - g[1]).norm() <= s;
+                // With the recovery (not in the paper's reading), a pair within a step of its goal goes straight
+                // to it only when that motion is valid; else it searches its box like the others.
+                if (arrived_[k] && recover_ && !straightToGoal(current, poses, k))
+                    arrived_[k] = false;
                 fixed_[k] = arrived_[k];
                 fixedPoses_[k] = goalPoses_[k];
                 chooseCarrot(k, current, poses);
@@ -89,6 +93,20 @@ namespace twinmcs
         }
         pdef_->getGoal()->isSatisfied(current, &currentGoalDistance_);
         nearGoal_ = currentGoalDistance_ <= s;
+    }
+
+    bool StepwisePlanner::straightToGoal(const ompl::base::State *current, const PairStateView::Poses &poses,
+                                         std::size_t k)
+    {
+        // Among moving obstacles the motion's validity depends on its timing: as in the paper, straight to it.
+        if (view_->timed())
+            return true;
+        if (probe_ == nullptr)
+            probe_ = si_->allocState();
+        PairStateView::Poses moved = poses;
+        moved[k] = goalPoses_[k];
+        view_->write(moved, probe_);
+        return si_->isValid(probe_) && si_->checkMotion(current, probe_);
     }
 
     bool StepwisePlanner::decode(const std::vector<double> &x, const ompl::base::State *current,

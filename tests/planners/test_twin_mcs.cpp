@@ -13,6 +13,7 @@
 #include <twinmcs/planners/PlannerRegistry.h>
 #include <twinmcs/planners/ScenarioSetup.h>
 #include <twinmcs/planners/TwinMCS.h>
+#include <twinmcs/validity/PlanValidator.h>
 
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/goals/GoalRegion.h>
@@ -294,4 +295,20 @@ BOOST_AUTO_TEST_CASE(guided_from_a_users_simple_setup_leaves_the_trap)
     // Solving again after clear() takes the guide from GuideCache and again reaches the goal.
     ss.clear();
     BOOST_TEST((ss.solve(30.0) == ob::PlannerStatus::EXACT_SOLUTION));
+}
+
+BOOST_AUTO_TEST_CASE(a_pair_a_step_from_its_goal_behind_a_wall_goes_round_it)
+{
+    // Within a step of its goal, the straight motion there crosses the wall: the pair must not wait for it
+    // (the recovery's bridge would then be its only way), it searches round the wall's end.
+    const ScenarioSetup setup(loadScenario("tests/data/blocked-arrival.yaml"));
+    auto planner = std::make_shared<TwinMCS>(setup.spaceInformation());
+    const ob::ProblemDefinitionPtr pdef = setup.makeProblemDefinition();
+    planner->setProblemDefinition(pdef);
+    BOOST_TEST_REQUIRE((planner->solve(60.0) == ob::PlannerStatus::EXACT_SOLUTION));
+    BOOST_TEST(planner->getBridgeCount() == 0u);
+    const Plan plan = setup.makePlan(*pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>(), "twin-mcs", 1, 0.0);
+    BOOST_TEST((plan.status == PlanStatus::Exact));
+    for (const Violation &v : PlanValidator(setup.scenario()).validate(plan))
+        BOOST_TEST(false, v.what);
 }

@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -600,9 +601,18 @@ namespace twinmcs
 
     namespace
     {
-        // Six random worlds with `pairCount` pairs each, 200 random motions in each, from its own seed; prints
+        // Six random worlds with `pairCount` pairs each, motionsPerWorld() random motions in each, from its own seed; prints
         // and checks the counts (each kind of outcome must occur often enough for the comparison to mean
         // something).
+        // Random motions per world: 200, scaled by TWINMCS_TEST_SCALE in (0, 1] when it is set (the sanitizer
+        // suite, scripts/test-asan.sh, runs half), at least 100.
+        int motionsPerWorld()
+        {
+            const char *text = std::getenv("TWINMCS_TEST_SCALE");
+            const double scale = text != nullptr ? std::atof(text) : 1.0;
+            return scale > 0.0 && scale < 1.0 ? std::max(100, static_cast<int>(200 * scale)) : 200;
+        }
+
         void validatorsAgreeOnRandomMotions(std::size_t pairCount, std::uint_fast32_t seed)
         {
             ompl::RNG rng(seed);
@@ -610,7 +620,7 @@ namespace twinmcs
             for (int w = 0; w < 6; ++w)
             {
                 const World world = randomWorld(rng);
-                runWorld(rng, world, pairCount, 200, counts);
+                runWorld(rng, world, pairCount, motionsPerWorld(), counts);
             }
             std::cout << "cross-check, " << pairCount << " pair(s) per world: " << counts.trials << " motions ("
                       << counts.halfTurns << " with an exact half turn, " << counts.grazing << " grazing, "

@@ -347,6 +347,8 @@ namespace twinmcs
          */
         double evaluate(const std::vector<double> &x, const ompl::base::State *current, ompl::base::State *scratch,
                         bool checkMotion, bool &decoded) const;
+        /** True if pair k's straight motion to its goal from `current` (the others at `poses`) is valid. */
+        bool straightToGoal(const ompl::base::State *current, const PairStateView::Poses &poses, std::size_t k);
         /** Fills the box and initial decision of a step (and which pairs go straight to their goals). */
         void makeBox(const ompl::base::State *current, StepProblem &problem);
         /** One prioritised step of all pairs into `next`; false if the joint motion is not valid (a wait). */
