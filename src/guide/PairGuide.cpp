@@ -296,34 +296,47 @@ namespace twinmcs
                        peakPending * sizeof(std::uint32_t);
     }
 
-    std::size_t PairGuide::bestCellNear(const PairPose &pose, double &value) const
+    std::size_t PairGuide::cellsNear(const PairPose &pose, int ring, std::array<std::size_t, 64> &out) const
     {
         const double turn = kTwoPi / headings_;
-        const double fx = (pose.center.x() - x0_) / h_, fy = (pose.center.y() - y0_) / h_;
-        const long bx = static_cast<long>(std::floor(fx)), by = static_cast<long>(std::floor(fy));
+        const long bx = static_cast<long>(std::floor((pose.center.x() - x0_) / h_));
+        const long by = static_cast<long>(std::floor((pose.center.y() - y0_) / h_));
         const long bk = static_cast<long>(std::floor(wrapped(pose.heading) / turn));
+        const long h = static_cast<long>(headings_);
+        std::size_t n = 0;
+        for (long dk = -ring; dk <= 1 + ring; ++dk)
+            for (long dy = -ring; dy <= 1 + ring; ++dy)
+                for (long dx = -ring; dx <= 1 + ring; ++dx)
+                {
+                    const long ix = bx + dx, iy = by + dy;
+                    if (ix < 0 || iy < 0 || ix >= static_cast<long>(nx_) || iy >= static_cast<long>(ny_))
+                        continue;
+                    out[n++] = index(ix, iy, static_cast<std::size_t>(((bk + dk) % h + h) % h));
+                }
+        return n;
+    }
+
+    std::size_t PairGuide::bestCellNear(const PairPose &pose, double &value) const
+    {
         std::size_t best = kNoCell;
         value = std::numeric_limits<double>::infinity();
+        std::array<std::size_t, 64> cells{};
         for (int ring = 0; ring < 2 && best == kNoCell; ++ring)
-            for (long dk = -ring; dk <= 1 + ring; ++dk)
-                for (long dy = -ring; dy <= 1 + ring; ++dy)
-                    for (long dx = -ring; dx <= 1 + ring; ++dx)
-                    {
-                        const long ix = bx + dx, iy = by + dy;
-                        if (ix < 0 || iy < 0 || ix >= static_cast<long>(nx_) || iy >= static_cast<long>(ny_))
-                            continue;
-                        const long kk = (bk + dk) % static_cast<long>(headings_);
-                        const std::size_t cell = index(ix, iy, static_cast<std::size_t>(kk < 0 ? kk + headings_ : kk));
-                        const float c = nodes_[cell].cost;
-                        if (c == kUnreached)
-                            continue;
-                        const double v = c + travel(pose, poseOf(cell));
-                        if (v < value)
-                        {
-                            value = v;
-                            best = cell;
-                        }
-                    }
+        {
+            const std::size_t n = cellsNear(pose, ring, cells);
+            for (std::size_t i = 0; i < n; ++i)
+            {
+                const float c = nodes_[cells[i]].cost;
+                if (c == kUnreached)
+                    continue;
+                const double v = c + travel(pose, poseOf(cells[i]));
+                if (v < value)
+                {
+                    value = v;
+                    best = cells[i];
+                }
+            }
+        }
         return best;
     }
 
@@ -386,11 +399,8 @@ namespace twinmcs
             decode(cell, ix, iy, k);
             for (const Offset &o : offsets_)
             {
-                const long jx = ix + o.dx, jy = iy + o.dy;
-                if (jx < 0 || jy < 0 || jx >= static_cast<long>(nx_) || jy >= static_cast<long>(ny_))
-                    continue;
-                const std::size_t j = index(jx, jy, (k + headings_ + o.dk) % headings_);
-                if (!(nodes_[j].cost < c) || !edgeCertified(cell, j, o.sweep))
+                const std::size_t j = neighbour(ix, iy, k, o);
+                if (j == kNoCell || !(nodes_[j].cost < c) || !edgeCertified(cell, j, o.sweep))
                     continue;
                 const double slope = (c - nodes_[j].cost) / o.travel;
                 if (slope > best)

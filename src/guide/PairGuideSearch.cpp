@@ -2,9 +2,8 @@
 // PairGuide: searches over the lattice besides the cost-to-go (the build and the queries are in PairGuide.cpp).
 #include <twinmcs/guide/PairGuide.h>
 
-#include <boost/math/constants/constants.hpp>
-
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -35,34 +34,23 @@ namespace twinmcs
         std::priority_queue<Entry, std::vector<Entry>, std::greater<>> queue;
         // Sources: the reached cells of the 2 x 2 x 2 that enclose `from` that keep clear of the other bodies, at
         // their travel from it, or of the 4 x 4 x 4 when none does (another pair may stand close).
-        const double turn = 2.0 * boost::math::constants::pi<double>() / headings_;
-        const long bx = static_cast<long>(std::floor((from.center.x() - x0_) / h_));
-        const long by = static_cast<long>(std::floor((from.center.y() - y0_) / h_));
-        double heading = std::fmod(from.heading, 2.0 * boost::math::constants::pi<double>());
-        if (heading < 0.0)
-            heading += 2.0 * boost::math::constants::pi<double>();
-        const long bk = static_cast<long>(std::floor(heading / turn));
-        for (long ring = 0; ring < 2 && queue.empty(); ++ring)
+        std::array<std::size_t, 64> cells{};
+        for (int ring = 0; ring < 2 && queue.empty(); ++ring)
         {
-            for (long dk = -ring; dk <= 1 + ring; ++dk)
-                for (long dy = -ring; dy <= 1 + ring; ++dy)
-                    for (long dx = -ring; dx <= 1 + ring; ++dx)
-                    {
-                        const long ix = bx + dx, iy = by + dy;
-                        if (ix < 0 || iy < 0 || ix >= static_cast<long>(nx_) || iy >= static_cast<long>(ny_))
-                            continue;
-                        const long h = static_cast<long>(headings_);
-                        const std::size_t cell = index(ix, iy, static_cast<std::size_t>(((bk + dk) % h + h) % h));
-                        if (!std::isfinite(nodes_[cell].cost))
-                            continue;
-                        const PairPose p = poseOf(cell);
-                        const double clearance = clearanceFrom(p);
-                        if (!(clearance > margin_))
-                            continue;
-                        const double t = travel(from, p);
-                        visits[cell] = Visit{t, clearance, kNoCell, false};
-                        queue.emplace(t, cell);
-                    }
+            const std::size_t n = cellsNear(from, ring, cells);
+            for (std::size_t i = 0; i < n; ++i)
+            {
+                const std::size_t cell = cells[i];
+                if (!std::isfinite(nodes_[cell].cost))
+                    continue;
+                const PairPose p = poseOf(cell);
+                const double clearance = clearanceFrom(p);
+                if (!(clearance > margin_))
+                    continue;
+                const double t = travel(from, p);
+                visits[cell] = Visit{t, clearance, kNoCell, false};
+                queue.emplace(t, cell);
+            }
         }
         std::size_t settledCount = 0;
         std::size_t found = kNoCell;
@@ -86,11 +74,8 @@ namespace twinmcs
             decode(cell, ix, iy, k);
             for (const Offset &o : offsets_)
             {
-                const long jx = ix + o.dx, jy = iy + o.dy;
-                if (jx < 0 || jy < 0 || jx >= static_cast<long>(nx_) || jy >= static_cast<long>(ny_))
-                    continue;
-                const std::size_t j = index(jx, jy, (k + headings_ + o.dk) % headings_);
-                if (!std::isfinite(nodes_[j].cost) || !edgeCertified(cell, j, o.sweep))
+                const std::size_t j = neighbour(ix, iy, k, o);
+                if (j == kNoCell || !std::isfinite(nodes_[j].cost) || !edgeCertified(cell, j, o.sweep))
                     continue;
                 auto [it, fresh] = visits.try_emplace(j, Visit{0.0, 0.0, kNoCell, false});
                 if (fresh)

@@ -31,12 +31,18 @@ namespace twinmcs
         view_ = view;
         guides_ = std::move(guides);
         timeStep_ = std::move(timeStep);
-        // The path of one step, at most: a step's length over the finest lattice spacing, and some to spare.
+        chain_.resize(oneStepLength(guides_, stepSize_));
+    }
+
+    std::size_t StepRecovery::oneStepLength(const std::vector<std::shared_ptr<const PairGuide>> &guides,
+                                            double stepSize)
+    {
+        // A step's length over the finest lattice spacing, and some to spare.
         std::size_t longest = 8;
-        for (const auto &g : guides_)
+        for (const auto &g : guides)
             if (g)
-                longest = std::max(longest, static_cast<std::size_t>(std::ceil(2.0 * stepSize_ / g->resolution())) + 4);
-        chain_.resize(std::min<std::size_t>(longest, 256));
+                longest = std::max(longest, static_cast<std::size_t>(std::ceil(2.0 * stepSize / g->resolution())) + 4);
+        return std::min<std::size_t>(longest, 256);
     }
 
     void StepRecovery::setWorld(std::shared_ptr<const CollisionWorld> world, double safetyMargin)

@@ -26,11 +26,16 @@ namespace twinmcs
     void StepwisePlanner::reportSolution(const std::shared_ptr<ompl::geometric::PathGeometric> &path, bool exact,
                                          double distance)
     {
-        pdef_->addSolutionPath(path, !exact, exact ? 0.0 : distance, getName());
-        if (!exact)
-            return;
-        const ompl::base::OptimizationObjectivePtr objective = objectiveOf(pdef_, si_);
-        const ompl::base::Cost cost = path->cost(objective);
+        if (exact)
+            reportExact(path, path->cost(objectiveOf(pdef_, si_)));
+        else
+            pdef_->addSolutionPath(path, true, distance, getName());
+    }
+
+    void StepwisePlanner::reportExact(const std::shared_ptr<ompl::geometric::PathGeometric> &path,
+                                      ompl::base::Cost cost)
+    {
+        pdef_->addSolutionPath(path, false, 0.0, getName());
         bestCost_ = cost.value();
         if (const auto &callback = pdef_->getIntermediateSolutionCallback())
         {
@@ -48,9 +53,9 @@ namespace twinmcs
         ompl::geometric::PathGeometric best(path);
         const PathImprover improver(si_, objectiveOf(pdef_, si_), stepSize_);
         improvements_ = improver.improve(best, ptc, anytimePatience_, rng_,
-                                         [this](const ompl::geometric::PathGeometric &better, ompl::base::Cost) {
-                                             reportSolution(std::make_shared<ompl::geometric::PathGeometric>(better),
-                                                            true, 0.0);
+                                         [this](const ompl::geometric::PathGeometric &better, ompl::base::Cost cost) {
+                                             reportExact(std::make_shared<ompl::geometric::PathGeometric>(better),
+                                                         cost);
                                          });
         if (improvements_ == 0)
             return;

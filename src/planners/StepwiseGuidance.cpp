@@ -46,10 +46,7 @@ namespace twinmcs
         }
         guideSeconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
         guideBytes_ = bytes;
-        std::size_t longest = 8;
-        for (const auto &g : guides_)
-            longest = std::max(longest, static_cast<std::size_t>(std::ceil(2.0 * stepSize_ / g->resolution())) + 4);
-        chain_.resize(std::min<std::size_t>(longest, 256));
+        chain_.resize(StepRecovery::oneStepLength(guides_, stepSize_));
         carrotChain_.resize(kCarrotHorizon);
         recovery_->setPairs(view_.get(), guides_, [this](const ompl::base::State *from, ompl::base::State *to) {
             timeStep(from, to);

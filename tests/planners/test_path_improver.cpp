@@ -166,7 +166,7 @@ BOOST_AUTO_TEST_CASE(anytime_step_wise_planners_end_no_longer_than_their_first_p
 {
     const ScenarioSetup setup(loadScenario("scenarios/paper-static-10.yaml"));
     const PlanValidator validator(setup.scenario());
-    for (const std::string &name : {"twin-mcs", "sda"})
+    for (const std::string name : {"twin-mcs", "sda"})
     {
         const ob::PlannerPtr planner = PlannerRegistry::builtIn().find(name).make(setup.spaceInformation());
         const ob::ProblemDefinitionPtr pdef = setup.makeProblemDefinition();

@@ -152,7 +152,7 @@ BOOST_AUTO_TEST_CASE(yield_needs_two_pairs_and_a_place_off_the_route)
 BOOST_AUTO_TEST_CASE(a_stepwise_planner_yields_where_a_pair_blocks_the_way)
 {
     const ScenarioSetup setup(loadScenario("scenarios/worlds/parked-2pairs.yaml"));
-    for (const std::string &name : {"twin-mcs", "sda"})
+    for (const std::string name : {"twin-mcs", "sda"})
     {
         const ob::PlannerPtr planner = PlannerRegistry::builtIn().find(name).make(setup.spaceInformation());
         const ob::ProblemDefinitionPtr pdef = setup.makeProblemDefinition();

@@ -168,6 +168,19 @@ namespace twinmcs
             k = rest / ny_;
         }
         PairPose poseOf(std::size_t cell) const;
+        /** The neighbour of cell (ix, iy, k) along edge `o`, or kNoCell outside the lattice. */
+        std::size_t neighbour(long ix, long iy, std::size_t k, const Offset &o) const
+        {
+            const long jx = ix + o.dx, jy = iy + o.dy;
+            if (jx < 0 || jy < 0 || jx >= static_cast<long>(nx_) || jy >= static_cast<long>(ny_))
+                return kNoCell;
+            return index(jx, jy, (k + headings_ + o.dk) % headings_);
+        }
+        /**
+         * The lattice cells around `pose` into `out`: the 2 x 2 x 2 that enclose it (ring 0) or the 4 x 4 x 4
+         * (ring 1), those inside the lattice. @return how many were written. Allocation-free.
+         */
+        std::size_t cellsNear(const PairPose &pose, int ring, std::array<std::size_t, 64> &out) const;
         /** The cell near `pose` with the least cost-to-go plus travel, or npos. */
         std::size_t bestCellNear(const PairPose &pose, double &value) const;
         void build(const CollisionWorld &world, const PairGuideOptions &options, const std::function<bool()> &stop);

@@ -57,6 +57,12 @@ namespace twinmcs
          */
         void setWorld(std::shared_ptr<const CollisionWorld> world, double safetyMargin);
 
+        /**
+         * The most lattice poses a guide's path (PairGuide::descent) needs to cover one step of `stepSize` px on
+         * the finest of `guides`' lattices (null guides are skipped), capped at 256.
+         */
+        static std::size_t oneStepLength(const std::vector<std::shared_ptr<const PairGuide>> &guides, double stepSize);
+
         /** True if pair k has a guide and its guide reaches the goal from `pose`. */
         bool guides(std::size_t k, const PairPose &pose) const;
 

@@ -381,6 +381,8 @@ namespace twinmcs
          * one to the intermediate-solution callback, if any; records its cost.
          */
         void reportSolution(const std::shared_ptr<ompl::geometric::PathGeometric> &path, bool exact, double distance);
+        /** reportSolution() of an exact `path` whose cost under the objective is `cost`. */
+        void reportExact(const std::shared_ptr<ompl::geometric::PathGeometric> &path, ompl::base::Cost cost);
         /** The anytime improvement of the exact `path` (setAnytime()); the best one becomes the planner's path. */
         void improvePath(const ompl::geometric::PathGeometric &path, const ompl::base::PlannerTerminationCondition &ptc);
         /** An RRT-Connect bridge from `current` to the goal; on success its states are appended to the path. */
