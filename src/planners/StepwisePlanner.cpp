@@ -66,21 +66,26 @@ namespace twinmcs
         probe_ = nullptr;
     }
 
+    void StepwisePlanner::resetCounts()
+    {
+        steps_ = 0;
+        evaluations_ = 0;
+        stalls_ = 0;
+        recoveries_ = 0;
+        bridges_ = 0;
+        yields_ = 0;
+        improvements_ = 0;
+        bestCost_ = std::numeric_limits<double>::infinity();
+    }
+
     void StepwisePlanner::clear()
     {
         ompl::base::Planner::clear();
         freeMemory();
         rng_.setLocalSeed(seed_);
         exact_ = false;
-        steps_ = 0;
-        evaluations_ = 0;
-        stalls_ = 0;
+        resetCounts();
         bestDistance_ = 0.0;
-        recoveries_ = 0;
-        bridges_ = 0;
-        yields_ = 0;
-        improvements_ = 0;
-        bestCost_ = std::numeric_limits<double>::infinity();
         guides_.clear();
         recovery_.reset();
     }
@@ -154,14 +159,7 @@ namespace twinmcs
         configureOptimizer();
         freeMemory();
         exact_ = false;
-        steps_ = 0;
-        evaluations_ = 0;
-        stalls_ = 0;
-        recoveries_ = 0;
-        bridges_ = 0;
-        yields_ = 0;
-        improvements_ = 0;
-        bestCost_ = std::numeric_limits<double>::infinity();
+        resetCounts();
         // Every solve() starts again from the first valid start state.
         pis_.restart();
         const ompl::base::State *start = pis_.nextStart();
@@ -221,6 +219,17 @@ namespace twinmcs
             }
             ++stepEvaluations;
             return f;
+        };
+        // The path's last state: is it the goal, or the nearest to it yet?
+        const auto noteLast = [&] {
+            double distance = std::numeric_limits<double>::infinity();
+            exact_ = goal.isSatisfied(path_.back(), &distance);
+            if (exact_ || distance < bestDistance)
+            {
+                bestDistance = distance;
+                bestIndex = path_.size() - 1;
+            }
+            bestDistance_ = bestDistance;
         };
         // Stuck detection (recovery = guide): the least sum of goal distances so far and the steps since it fell.
         double bestProgress = recover_ ? progress(start) : 0.0;
@@ -283,14 +292,7 @@ namespace twinmcs
             {
                 stallsInRow = 0;
                 path_.push_back(si_->cloneState(next));
-                double distance = std::numeric_limits<double>::infinity();
-                exact_ = goal.isSatisfied(next, &distance);
-                if (exact_ || distance < bestDistance)
-                {
-                    bestDistance = distance;
-                    bestIndex = path_.size() - 1;
-                }
-                bestDistance_ = bestDistance;
+                noteLast();
             }
             if (!recover_ || exact_)
                 continue;
@@ -312,13 +314,7 @@ namespace twinmcs
             if ((guideFailed || stale) && yieldTo(path_.back()))
             {
                 progressAtRecovery = std::numeric_limits<double>::infinity();
-                double distance = std::numeric_limits<double>::infinity();
-                exact_ = goal.isSatisfied(path_.back(), &distance);
-                if (exact_ || distance < bestDistance)
-                {
-                    bestDistance = distance;
-                    bestIndex = path_.size() - 1;
-                }
+                noteLast();
                 continue;
             }
             if (!guideFailed && guidedEverywhere(path_.back()))

@@ -390,6 +390,8 @@ namespace twinmcs
         /** True if every robot (pair mode) or the state (generic) is within one step of the goal state. */
         bool goalWithinStep(const ompl::base::State *current) const;
         void freeMemory();
+        /** Zeroes the statistics of a solve() (steps, evaluations, waits, recoveries, bridges, yields, improvements). */
+        void resetCounts();
         /** Declares the framework's parameters and progress properties (both constructors). */
         void declareFramework();
 
