@@ -169,8 +169,10 @@ BOOST_AUTO_TEST_CASE(same_seed_same_path_in_separate_processes)
         for (int run = 0; run < 2; ++run)
         {
             const std::string out = tempPath(planner + "-determinism-" + std::to_string(run) + ".json");
+            // A generous limit: the anytime stage ends by anytime_patience, not by the clock, so the plan does not
+            // depend on the machine's speed (a sanitized build on a loaded machine is many times slower).
             BOOST_TEST_REQUIRE(cli.run("plan scenarios/paper-static-10.yaml --planner " + planner +
-                                       " --seed 3 --out " + out) == 0);
+                                       " --seed 3 --time-limit 300 --out " + out) == 0);
             plans[run] = readPlanFile(out);
         }
         BOOST_TEST_REQUIRE(plans[0].pairs.size() == plans[1].pairs.size());
