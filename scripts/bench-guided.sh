@@ -3,7 +3,7 @@
 # The guided step-wise planners against the paper's reading and OMPL's planners, on the generated worlds
 # (scenarios/worlds/) and the static paper scenarios, with `twinmcs bench`: one run of the guided planners and
 # the baselines (twin-mcs, cs, sda, rrtconnect, rrtstar), one of twin-mcs in the paper's reading
-# (goal_term=straight habitat=goal recovery=none anytime=0), seeds 1..SEEDS. Reports, run tables and a summary
+# (reading=paper), seeds 1..SEEDS. Reports, run tables and a summary
 # (success, medians of planning time, path length and turns per pair) go to docs/results/guided/.
 #   bash scripts/bench-guided.sh [SEEDS=20] [TIME_LIMIT_S=5] [JOBS=nproc]   (after scripts/build.sh)
 set -euo pipefail
@@ -22,7 +22,7 @@ started=$(date +%s)
 "$cli" bench --scenarios "${scenarios[@]}" --planners twin-mcs,cs,sda,rrtconnect,rrtstar --seeds "$seeds" \
   --time-limit "$limit" --jobs "$jobs" --out "$work/guided"
 "$cli" bench --scenarios "${scenarios[@]}" --planners twin-mcs --seeds "$seeds" --time-limit "$limit" \
-  --jobs "$jobs" --param goal_term=straight --param habitat=goal --param recovery=none --param anytime=0 --out "$work/paper"
+  --jobs "$jobs" --param reading=paper --out "$work/paper"
 for run in guided paper; do
   mkdir -p "$out/$run"
   cp "$work/$run/report.md" "$work/$run/runs.csv" "$out/$run/"
@@ -65,7 +65,7 @@ summarise() {  # summarise RUNS_CSV LABEL_SUFFIX
   echo "\`bash scripts/bench-guided.sh $seeds $limit $jobs\`: seeds 1..$seeds, time limit $limit s, $jobs runs at once;"
   echo "$(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'). Success: exact plans that"
   echo "\`twinmcs validate\`'s checker accepts. Medians over the successful runs; path length and turns per pair."
-  echo "twin-mcs (paper) is twin-mcs with goal_term=straight habitat=goal recovery=none anytime=0, in a second bench run."
+  echo "twin-mcs (paper) is twin-mcs with reading=paper, in a second bench run."
   echo
   echo "| scenario | planner | success | planning time (s) | path length (px) | turns |"
   echo "|---|---|---|---|---|---|"

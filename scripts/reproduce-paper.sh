@@ -20,13 +20,12 @@ work="$root/build/reproduce"
 rm -rf "$work"
 mkdir -p "$work" docs/results
 started=$(date +%s)
-# The step-wise planners in the paper's reading (straight-line goal term and habitat, no recovery, no anytime
-# improvement): the
+# The step-wise planners in the paper's reading (reading=paper: straight-line goal term and habitat, no recovery,
+# no anytime improvement, the optimisers' own budgets): the
 # defaults guide them (docs/algorithms.md), which is beyond the paper.
 paper=()
 for planner in twin-mcs cs icfa abco sda; do
-  paper+=(--param "$planner:goal_term=straight" --param "$planner:habitat=goal" --param "$planner:recovery=none"
-    --param "$planner:anytime=0")
+  paper+=(--param "$planner:reading=paper")
 done
 run() {  # run NAME PLANNERS SCENARIO...
   local name="$1" planners="$2"

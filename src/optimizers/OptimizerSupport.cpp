@@ -113,6 +113,9 @@ namespace twinmcs::detail
     {
         for (std::size_t i = 0; i < nests.size(); ++i)
         {
+            // The same point has the same fitness: replacing the nest by it would change nothing.
+            if (evaluator.skipsUnchanged() && eggs[i] == nests[i])
+                continue;
             double value = 0.0;
             if (!evaluator.evaluate(eggs[i], value))
             {

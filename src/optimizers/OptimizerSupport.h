@@ -68,7 +68,8 @@ namespace twinmcs::detail
     /**
      * Counts fitness evaluations into a result and polls the termination condition before each one, so a
      * search stops within one evaluation of the condition firing; refuses evaluations beyond the problem's
-     * evaluation budget (maxEvaluations, when > 0).
+     * evaluation budget (maxEvaluations, when > 0) and, with a patience (StepProblem::patience > 0), once that
+     * many evaluations in a row have found nothing better than the best so far.
      */
     class Evaluator
     {
@@ -83,14 +84,26 @@ namespace twinmcs::detail
         double evaluateNow(const std::vector<double> &x)
         {
             ++result_.evaluations;
-            return problem_.fitness(x);
+            const double value = problem_.fitness(x);
+            if (result_.evaluations == 1 || value < best_)
+            {
+                best_ = value;
+                sinceBest_ = 0;
+            }
+            else
+                ++sinceBest_;
+            return value;
         }
 
-        /** True once the evaluation budget (if any) is spent. */
+        /** True once the evaluation budget (if any) is spent, or the search has run out of patience (if any). */
         bool exhausted() const
         {
-            return problem_.maxEvaluations > 0 && result_.evaluations >= problem_.maxEvaluations;
+            return (problem_.maxEvaluations > 0 && result_.evaluations >= problem_.maxEvaluations) ||
+                   (problem_.patience > 0 && sinceBest_ >= problem_.patience);
         }
+
+        /** True if an egg equal to its nest keeps the nest's fitness unevaluated (StepProblem::skipUnchanged). */
+        bool skipsUnchanged() const { return problem_.skipUnchanged; }
 
         /**
          * Evaluates `x` into `value` unless the budget is spent or the termination condition has fired.
@@ -116,6 +129,8 @@ namespace twinmcs::detail
         const StepProblem &problem_;
         const ompl::base::PlannerTerminationCondition &ptc_;
         StepResult &result_;
+        double best_{0.0};
+        std::size_t sinceBest_{0};
     };
 
     /**
@@ -165,7 +180,9 @@ namespace twinmcs::detail
 
         /**
          * Evaluates every egg in nest order and keeps it where it is not worse (<=) than its nest, updating
-         * the best. @return false if the condition fired (the remaining eggs are not evaluated).
+         * the best; an egg equal to its nest is skipped when the evaluator skips unchanged points.
+         * @return false if the evaluator refused (the condition fired, the budget or the patience ran out: the
+         *         remaining eggs are not evaluated).
          */
         bool replaceWhereNotWorse(Evaluator &evaluator);
 

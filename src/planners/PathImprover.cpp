@@ -34,7 +34,10 @@ namespace twinmcs
         for (unsigned int misses = 0; misses < patience && !ptc && !objective_->isSatisfied(best);)
         {
             ompl::geometric::PathGeometric candidate(path);
-            if (!shortcut(candidate, ptc, rng))
+            // Both kinds of shortcut every round (no short-circuit: the partial ones also run after a whole one).
+            const bool whole = shortcut(candidate, ptc, rng);
+            const bool partial = partial_ && partialShortcut(candidate, ptc, rng);
+            if (!whole && !partial)
             {
                 ++misses;
                 continue;
@@ -98,10 +101,13 @@ namespace twinmcs
             const std::size_t i = segment(t1), j = segment(t2);
             if (j <= i)
                 continue;
+            // The fraction is clamped and the point put back within bounds: a fraction a rounding error past 1
+            // would carry a heading of pi past the SO(2) bound.
             const auto point = [&](std::size_t k, double t, ompl::base::State *out) {
                 const double length = at[k + 1] - at[k];
-                si_->getStateSpace()->interpolate(states[k], states[k + 1], length > 0.0 ? (t - at[k]) / length : 0.0,
-                                                  out);
+                si_->getStateSpace()->interpolate(states[k], states[k + 1],
+                                                  length > 0.0 ? std::clamp((t - at[k]) / length, 0.0, 1.0) : 0.0, out);
+                si_->enforceBounds(out);
             };
             point(i, t1, a);
             point(j, t2, b);
@@ -126,6 +132,66 @@ namespace twinmcs
         }
         si_->freeState(a);
         si_->freeState(b);
+        return changed;
+    }
+
+    bool PathImprover::partialShortcut(ompl::geometric::PathGeometric &path,
+                                       const ompl::base::PlannerTerminationCondition &ptc, ompl::RNG &rng) const
+    {
+        const ompl::base::StateSpacePtr &space = si_->getStateSpace();
+        if (!space->isCompound() || space->as<ompl::base::CompoundStateSpace>()->getSubspaceCount() < 2)
+            return false;
+        const auto *compound = space->as<ompl::base::CompoundStateSpace>();
+        const int subspaces = static_cast<int>(compound->getSubspaceCount());
+        std::vector<ompl::base::State *> &states = path.getStates();
+        const std::size_t attempts = std::max<std::size_t>(8, states.size());
+        std::vector<ompl::base::State *> between;
+        bool changed = false;
+        for (std::size_t attempt = 0; attempt < attempts && !ptc && states.size() >= 3; ++attempt)
+        {
+            const int last = static_cast<int>(states.size()) - 1;
+            std::size_t i = static_cast<std::size_t>(rng.uniformInt(0, last));
+            std::size_t j = static_cast<std::size_t>(rng.uniformInt(0, last));
+            if (i > j)
+                std::swap(i, j);
+            if (j < i + 2)
+                continue;
+            const auto c = static_cast<unsigned int>(rng.uniformInt(0, subspaces - 1));
+            const ompl::base::StateSpacePtr &sub = compound->getSubspace(c);
+            const auto part = [c](const ompl::base::State *s) {
+                return s->as<ompl::base::CompoundState>()->components[c];
+            };
+            while (between.size() < j - i - 1)
+                between.push_back(si_->allocState());
+            ompl::base::Cost replaced = objective_->identityCost(), now = objective_->identityCost();
+            for (std::size_t k = i + 1; k < j; ++k)
+            {
+                ompl::base::State *s = between[k - i - 1];
+                si_->copyState(s, states[k]);
+                sub->interpolate(part(states[i]), part(states[j]), static_cast<double>(k - i) / static_cast<double>(j - i),
+                                 s->as<ompl::base::CompoundState>()->components[c]);
+                // Back within bounds: an end may hold its heading a rounding error past pi (a goal sample).
+                si_->enforceBounds(s);
+                now = objective_->combineCosts(now, objective_->motionCost(k == i + 1 ? states[i] : between[k - i - 2], s));
+            }
+            now = objective_->combineCosts(now, objective_->motionCost(between[j - i - 2], states[j]));
+            for (std::size_t k = i; k < j; ++k)
+                replaced = objective_->combineCosts(replaced, objective_->motionCost(states[k], states[k + 1]));
+            if (!objective_->isCostBetterThan(now, replaced) ||
+                std::abs(now.value() - replaced.value()) <= kSame * std::max(1.0, std::abs(replaced.value())))
+                continue;
+            bool valid = true;
+            for (std::size_t k = i + 1; k < j && valid; ++k)
+                valid = si_->isValid(between[k - i - 1]) &&
+                        si_->checkMotion(k == i + 1 ? states[i] : between[k - i - 2], between[k - i - 1]);
+            if (!valid || !si_->checkMotion(between[j - i - 2], states[j]))
+                continue;
+            for (std::size_t k = i + 1; k < j; ++k)
+                si_->copyState(states[k], between[k - i - 1]);
+            changed = true;
+        }
+        for (ompl::base::State *s : between)
+            si_->freeState(s);
         return changed;
     }
 

@@ -43,6 +43,12 @@ namespace twinmcs
         obstacleWeight_ = weight;
     }
 
+    void StepFitness::setSmoothWeight(double weight)
+    {
+        requireNonNegative("smooth_weight", weight);
+        smoothWeight_ = weight;
+    }
+
     void StepFitness::setClearanceThreshold(double threshold)
     {
         requirePositive("clearance_threshold", threshold);

@@ -51,7 +51,8 @@ namespace twinmcs
         if (view_ && view_->timed())
             return;
         ompl::geometric::PathGeometric best(path);
-        const PathImprover improver(si_, objectiveOf(pdef_, si_), stepSize_);
+        PathImprover improver(si_, objectiveOf(pdef_, si_), stepSize_);
+        improver.setPartial(anytimePartial_);
         improvements_ = improver.improve(best, ptc, anytimePatience_, rng_,
                                          [this](const ompl::geometric::PathGeometric &better, ompl::base::Cost cost) {
                                              reportExact(std::make_shared<ompl::geometric::PathGeometric>(better),

@@ -13,7 +13,11 @@
 #include <ompl/util/Console.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
+#include <exception>
+#include <thread>
+#include <vector>
 #include <cmath>
 #include <limits>
 
@@ -31,13 +35,59 @@ namespace twinmcs
         const PairGuideOptions options(guideOptions_.resolution(), guideOptions_.headings(), guideOptions_.maxCells(),
                                        pairChecker_->safetyMargin());
         const auto started = std::chrono::steady_clock::now();
-        unsigned long bytes = 0;
-        for (std::size_t k = 0; k < view_->pairCount(); ++k)
+        const std::size_t n = view_->pairCount();
+        guides_.assign(n, nullptr);
+        // The pairs' guides are independent: up to guide_threads of them are built at once. Only this thread
+        // polls the termination condition; the others watch `stop`, which it sets when the condition fires.
+        std::atomic<bool> stop{false};
+        const auto build = [&](std::size_t k, bool polling) {
+            guides_[k] = GuideCache::get(pairChecker_->sharedWorld(), goalPoses_[k], options, nullptr, [&] {
+                if (polling && !stop && ptc())
+                    stop = true;
+                return stop.load();
+            });
+        };
+        std::vector<std::exception_ptr> failures(n);
+        const auto guarded = [&](std::size_t k, bool polling) {
+            try
+            {
+                build(k, polling);
+            }
+            catch (...)
+            {
+                failures[k] = std::current_exception();
+                stop = true;
+            }
+        };
+        for (std::size_t first = 0; first < n; first += guideThreads_)
         {
-            guides_.push_back(GuideCache::get(pairChecker_->sharedWorld(), goalPoses_[k], options, nullptr,
-                                              [&ptc] { return ptc(); }));
-            bytes += guides_.back()->memoryBytes();
-            if (!guides_.back()->complete())
+            const std::size_t end = std::min(n, first + guideThreads_);
+            std::atomic<std::size_t> running{end - first - 1};
+            std::vector<std::thread> helpers;
+            for (std::size_t k = first + 1; k < end; ++k)
+                helpers.emplace_back([&, k] {
+                    guarded(k, false);
+                    --running;
+                });
+            guarded(first, true);
+            // This thread keeps polling the condition while the others finish.
+            while (running > 0)
+            {
+                if (!stop && ptc())
+                    stop = true;
+                std::this_thread::sleep_for(std::chrono::milliseconds(1));
+            }
+            for (std::thread &helper : helpers)
+                helper.join();
+        }
+        for (const std::exception_ptr &failure : failures)
+            if (failure)
+                std::rethrow_exception(failure);
+        unsigned long bytes = 0;
+        for (std::size_t k = 0; k < n; ++k)
+        {
+            bytes += guides_[k]->memoryBytes();
+            if (!guides_[k]->complete())
             {
                 OMPL_INFORM("%s: stopped while building the guide of pair %zu", getName().c_str(), k);
                 guides_.clear();

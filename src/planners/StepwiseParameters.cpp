@@ -6,13 +6,16 @@
 
 #include <ompl/util/Exception.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
+#include <thread>
 
 namespace twinmcs
 {
     void StepwisePlanner::declareFramework()
     {
+        guideThreads_ = std::max(1u, std::thread::hardware_concurrency());
         specs_.approximateSolutions = true;
         specs_.optimizingPaths = anytime_;
         specs_.directed = true;
@@ -45,6 +48,8 @@ namespace twinmcs
         declareParam<bool>("anytime", this, &StepwisePlanner::setAnytime, &StepwisePlanner::getAnytime, "0,1");
         declareParam<unsigned int>("anytime_patience", this, &StepwisePlanner::setAnytimePatience,
                                    &StepwisePlanner::getAnytimePatience, "1:1:100");
+        declareParam<bool>("anytime_partial", this, &StepwisePlanner::setAnytimePartial,
+                           &StepwisePlanner::getAnytimePartial, "0,1");
         declareParam<unsigned int>("yield_cells", this, &StepwisePlanner::setYieldCells,
                                    &StepwisePlanner::getYieldCells, "0:1000:10000000");
         declareParam<double>("guide_resolution", this, &StepwisePlanner::setGuideResolution,
@@ -53,8 +58,16 @@ namespace twinmcs
                                    &StepwisePlanner::getGuideHeadings, "4:4:360");
         declareParam<unsigned int>("guide_cells", this, &StepwisePlanner::setGuideCells,
                                    &StepwisePlanner::getGuideCells, "1000:1000:100000000");
+        declareParam<unsigned int>("guide_threads", this, &StepwisePlanner::setGuideThreads,
+                                   &StepwisePlanner::getGuideThreads, "1:1:64");
         declareParam<unsigned int>("evaluations_per_step", this, &StepwisePlanner::setEvaluationsPerStep,
                                    &StepwisePlanner::getEvaluationsPerStep, "0:1:1000000");
+        declareParam<unsigned int>("step_patience", this, &StepwisePlanner::setStepPatience,
+                                   &StepwisePlanner::getStepPatience, "0:1:1000000");
+        declareParam<bool>("skip_unchanged", this, &StepwisePlanner::setSkipUnchanged,
+                           &StepwisePlanner::getSkipUnchanged, "0,1");
+        declareParam<std::string>("reading", this, &StepwisePlanner::setReading, &StepwisePlanner::getReading,
+                                  "paper,guided");
         declareParam<unsigned int>("candidate_samples", this, &StepwisePlanner::setCandidateSamples,
                                    &StepwisePlanner::getCandidateSamples, "0:1:1000");
         declareParam<double>("goal_weight", this, &StepwisePlanner::setGoalWeight, &StepwisePlanner::getGoalWeight,
@@ -65,6 +78,8 @@ namespace twinmcs
                              &StepwisePlanner::getObstacleWeight, "0.:0.1:10.");
         declareParam<double>("clearance_threshold", this, &StepwisePlanner::setClearanceThreshold,
                              &StepwisePlanner::getClearanceThreshold, "0.1:0.1:100.");
+        declareParam<double>("smooth_weight", this, &StepwisePlanner::setSmoothWeight,
+                             &StepwisePlanner::getSmoothWeight, "0.:0.1:10.");
         declareParam<double>("collision_penalty", this, &StepwisePlanner::setCollisionPenalty,
                              &StepwisePlanner::getCollisionPenalty, "1.:1.:1e9");
 
@@ -184,6 +199,39 @@ namespace twinmcs
         if (cells < 1000)
             throw ompl::Exception(getName(), "guide_cells must be >= 1000, got " + std::to_string(cells));
         guideOptions_ = PairGuideOptions(guideOptions_.resolution(), guideOptions_.headings(), cells);
+    }
+
+    void StepwisePlanner::setGuideThreads(unsigned int threads)
+    {
+        if (threads < 1)
+            throw ompl::Exception(getName(), "guide_threads must be >= 1, got " + std::to_string(threads));
+        guideThreads_ = threads;
+    }
+
+    void StepwisePlanner::setReading(const std::string &reading)
+    {
+        if (reading != "paper" && reading != "guided")
+            throw ompl::Exception(getName(), "reading must be paper or guided, got '" + reading + "'");
+        const bool paper = reading == "paper";
+        setGoalTerm(paper ? "straight" : "guide");
+        setHabitat(paper ? "goal" : "guide");
+        setRecovery(paper ? "none" : "guide");
+        setAnytime(!paper);
+        stepPatience_ = paper ? 0 : kDefaultStepPatience;
+        skipUnchanged_ = !paper;
+        evaluationsPerStep_ = paper ? 0 : kDefaultEvaluationsPerStep;
+        fitness_.setSmoothWeight(paper ? 0.0 : kDefaultSmoothWeight);
+    }
+
+    std::string StepwisePlanner::getReading() const
+    {
+        const bool paper = !guidedGoal_ && goalHabitat_ && !guideHabitat_ && !recover_ && !anytime_ &&
+                           stepPatience_ == 0 && !skipUnchanged_ && evaluationsPerStep_ == 0 &&
+                           fitness_.getSmoothWeight() == 0.0;
+        const bool guided = guidedGoal_ && guideHabitat_ && recover_ && anytime_ && stepPatience_ == kDefaultStepPatience &&
+                            skipUnchanged_ && evaluationsPerStep_ == kDefaultEvaluationsPerStep &&
+                            fitness_.getSmoothWeight() == kDefaultSmoothWeight;
+        return paper ? "paper" : guided ? "guided" : "custom";
     }
 
     void StepwisePlanner::setStepping(const std::string &stepping)

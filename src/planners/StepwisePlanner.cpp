@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The framework's outline: construction, problem reading, the solve() loop and the per-step search.
-// Parameters: StepwiseParameters.cpp; a step's decision and fitness: StepwiseStep.cpp; the guide, the
-// carrot and the recovery: StepwiseGuidance.cpp.
+// The framework's outline: construction, problem reading, the solve() loop and the planner data.
+// Parameters: StepwiseParameters.cpp; a step's search, decision and fitness: StepwiseStep.cpp; the guide, the
+// carrot and the recovery: StepwiseGuidance.cpp; the anytime improvement: StepwiseAnytime.cpp.
 #include <twinmcs/planners/StepwisePlanner.h>
 #include <twinmcs/planners/StepRecovery.h>
 #include <twinmcs/state_spaces/MultiPairStateSpace.h>
@@ -30,6 +30,7 @@ namespace twinmcs
         if (!optimizer_)
             throw ompl::Exception(name, "needs a per-step optimiser, got null");
         rule_ = optimizer_->name();
+        fitness_.setSmoothWeight(kDefaultSmoothWeight);
         declareFramework();
     }
 
@@ -39,6 +40,7 @@ namespace twinmcs
     {
         if (!si)
             throw ompl::Exception(name, "needs space information, got null");
+        fitness_.setSmoothWeight(kDefaultSmoothWeight);
         declareFramework();
     }
 
@@ -357,83 +359,6 @@ namespace twinmcs
         if (exact_ && anytime_)
             improvePath(*path, ptc);
         return exact_ ? ompl::base::PlannerStatus::EXACT_SOLUTION : ompl::base::PlannerStatus::APPROXIMATE_SOLUTION;
-    }
-
-    bool StepwisePlanner::takeStep(const ompl::base::State *current, StepProblem &problem, ompl::base::State *next,
-                                   const ompl::base::PlannerTerminationCondition &ptc)
-    {
-        if (!optimizer_)
-            throw ompl::Exception(getName(), "has neither a per-step optimiser nor its own step rule");
-        if (view_ && prioritised_ && view_->pairCount() > 1)
-            return prioritisedStep(current, problem, next, ptc);
-        StepResult result = optimizer_->minimize(problem, rng_, ptc);
-        evaluations_ += result.evaluations;
-        const bool found = !fitness_.isPenalized(result.fitness) && decode(result.best, current, next);
-        if (!found || si_->checkMotion(current, next))
-            return found;
-        // The chosen state is valid but the motion to it is not: search again with the motion checked for
-        // every candidate.
-        if (ptc)
-            return false;
-        strictMotion_ = true;
-        result = optimizer_->minimize(problem, rng_, ptc);
-        evaluations_ += result.evaluations;
-        return !fitness_.isPenalized(result.fitness) && decode(result.best, current, next) &&
-               si_->checkMotion(current, next);
-    }
-
-    bool StepwisePlanner::prioritisedStep(const ompl::base::State *current, StepProblem &problem,
-                                          ompl::base::State *next, const ompl::base::PlannerTerminationCondition &ptc)
-    {
-        // Pairs in order: pair k searches its own 4 numbers with the pairs before it at their chosen next
-        // poses and the pairs after it where they are; a pair with no feasible candidate stays.
-        const std::size_t n = view_->pairCount();
-        PairStateView::Poses from, chosen;
-        view_->read(current, from);
-        const std::array<bool, PairStateView::kMaxPairs> arrived = arrived_;
-        const StepProblem joint = problem;
-        std::size_t searching = 0;
-        for (std::size_t k = 0; k < n; ++k)
-        {
-            chosen[k] = arrived[k] ? goalPoses_[k] : from[k];
-            searching += arrived[k] ? 0 : 1;
-        }
-        // An evaluation budget is shared among the pairs that search.
-        if (joint.maxEvaluations > 0 && searching > 0)
-            problem.maxEvaluations = std::max<std::size_t>(1, joint.maxEvaluations / searching);
-        for (std::size_t k = 0; k < n && !ptc; ++k)
-        {
-            if (arrived[k])
-                continue;
-            for (std::size_t m = 0; m < n; ++m)
-            {
-                fixed_[m] = m != k;
-                fixedPoses_[m] = chosen[m];
-                const Vec2 c[2] = {chosen[m].robotI(), chosen[m].robotJ()};
-                for (std::size_t v = 0; v < 4; ++v)
-                {
-                    const std::size_t i = 4 * m + v;
-                    const double fixedValue = c[v / 2][v % 2];
-                    problem.lower[i] = m == k ? joint.lower[i] : fixedValue;
-                    problem.upper[i] = m == k ? joint.upper[i] : fixedValue;
-                    problem.initial[i] = m == k ? joint.initial[i] : fixedValue;
-                }
-            }
-            const StepResult result = optimizer_->minimize(problem, rng_, ptc);
-            evaluations_ += result.evaluations;
-            if (!fitness_.isPenalized(result.fitness) && decode(result.best, current, next))
-            {
-                PairStateView::Poses decoded;
-                view_->read(next, decoded);
-                chosen[k] = decoded[k];
-            }
-        }
-        view_->write(chosen, next);
-        view_->setTime(next, view_->time(current));
-        if (!(si_->distance(current, next) > 0.0))
-            return false;
-        timeStep(current, next);
-        return si_->isValid(next) && si_->checkMotion(current, next);
     }
 
     void StepwisePlanner::getPlannerData(ompl::base::PlannerData &data) const

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// StepwisePlanner: one step's decision (its box and habitat, decoding it into a state, the time it takes) and
-// its fitness.
+// StepwisePlanner: one step: its search (joint or prioritised), its decision (the box and habitat, decoding it
+// into a state, the time it takes) and its fitness.
 #include <twinmcs/planners/StepwisePlanner.h>
 #include <twinmcs/planners/StepRecovery.h>
 
@@ -10,6 +10,7 @@
 #include <twinmcs/validity/PairValidityChecker.h>
 
 #include <ompl/base/Goal.h>
+#include <ompl/util/Exception.h>
 
 #include <algorithm>
 #include <cmath>
@@ -31,19 +32,115 @@ namespace twinmcs
         }
     }  // namespace
 
+    bool StepwisePlanner::takeStep(const ompl::base::State *current, StepProblem &problem, ompl::base::State *next,
+                                   const ompl::base::PlannerTerminationCondition &ptc)
+    {
+        if (!optimizer_)
+            throw ompl::Exception(getName(), "has neither a per-step optimiser nor its own step rule");
+        if (view_ && prioritised_ && view_->pairCount() > 1)
+            return prioritisedStep(current, problem, next, ptc);
+        StepResult result = optimizer_->minimize(problem, rng_, ptc);
+        evaluations_ += result.evaluations;
+        const bool found = !fitness_.isPenalized(result.fitness) && decode(result.best, current, next);
+        if (!found || si_->checkMotion(current, next))
+            return found;
+        // The chosen state is valid but the motion to it is not: search again with the motion checked for
+        // every candidate.
+        if (ptc)
+            return false;
+        strictMotion_ = true;
+        result = optimizer_->minimize(problem, rng_, ptc);
+        evaluations_ += result.evaluations;
+        return !fitness_.isPenalized(result.fitness) && decode(result.best, current, next) &&
+               si_->checkMotion(current, next);
+    }
+
+    bool StepwisePlanner::prioritisedStep(const ompl::base::State *current, StepProblem &problem,
+                                          ompl::base::State *next, const ompl::base::PlannerTerminationCondition &ptc)
+    {
+        // Pairs in order: pair k searches its own 4 numbers with the pairs before it at their chosen next
+        // poses and the pairs after it where they are; a pair with no feasible candidate stays.
+        const std::size_t n = view_->pairCount();
+        PairStateView::Poses from, chosen;
+        view_->read(current, from);
+        const std::array<bool, PairStateView::kMaxPairs> arrived = arrived_;
+        const StepProblem joint = problem;
+        std::size_t searching = 0;
+        for (std::size_t k = 0; k < n; ++k)
+        {
+            chosen[k] = arrived[k] ? goalPoses_[k] : from[k];
+            searching += arrived[k] ? 0 : 1;
+        }
+        // An evaluation budget is shared among the pairs that search.
+        if (joint.maxEvaluations > 0 && searching > 0)
+            problem.maxEvaluations = std::max<std::size_t>(1, joint.maxEvaluations / searching);
+        for (std::size_t k = 0; k < n && !ptc; ++k)
+        {
+            if (arrived[k])
+                continue;
+            for (std::size_t m = 0; m < n; ++m)
+            {
+                fixed_[m] = m != k;
+                fixedPoses_[m] = chosen[m];
+                const Vec2 c[2] = {chosen[m].robotI(), chosen[m].robotJ()};
+                for (std::size_t v = 0; v < 4; ++v)
+                {
+                    const std::size_t i = 4 * m + v;
+                    const double fixedValue = c[v / 2][v % 2];
+                    problem.lower[i] = m == k ? joint.lower[i] : fixedValue;
+                    problem.upper[i] = m == k ? joint.upper[i] : fixedValue;
+                    problem.initial[i] = m == k ? joint.initial[i] : fixedValue;
+                }
+            }
+            StepResult result = optimizer_->minimize(problem, rng_, ptc);
+            evaluations_ += result.evaluations;
+            bool found = !fitness_.isPenalized(result.fitness) && decode(result.best, current, next);
+            // As in the joint step: a valid pose whose motion is refused is searched for again with the motion
+            // checked for every candidate (the pairs before k at their chosen poses, the others still).
+            if (found && !ptc && !si_->checkMotion(current, next))
+            {
+                strictMotion_ = true;
+                result = optimizer_->minimize(problem, rng_, ptc);
+                evaluations_ += result.evaluations;
+                strictMotion_ = false;
+                found = !fitness_.isPenalized(result.fitness) && decode(result.best, current, next) &&
+                        si_->checkMotion(current, next);
+            }
+            if (found)
+            {
+                PairStateView::Poses decoded;
+                view_->read(next, decoded);
+                chosen[k] = decoded[k];
+            }
+        }
+        view_->write(chosen, next);
+        view_->setTime(next, view_->time(current));
+        if (!(si_->distance(current, next) > 0.0))
+            return false;
+        timeStep(current, next);
+        return si_->isValid(next) && si_->checkMotion(current, next);
+    }
+
     void StepwisePlanner::makeBox(const ompl::base::State *current, StepProblem &problem)
     {
         problem.lower.resize(dimension_);
         problem.upper.resize(dimension_);
         problem.initial.resize(dimension_);
         problem.maxEvaluations = evaluationsPerStep_;
+        problem.patience = stepPatience_;
+        problem.skipUnchanged = skipUnchanged_;
         const double s = stepSize_;
         if (view_)
         {
-            PairStateView::Poses poses;
+            PairStateView::Poses poses, before;
             view_->read(current, poses);
+            // The last step's moves (the smoothness term's reference); a wait leaves the last real move.
+            const bool moved = path_.size() >= 2 && path_.back() == current;
+            if (moved)
+                view_->read(path_[path_.size() - 2], before);
             for (std::size_t k = 0; k < view_->pairCount(); ++k)
             {
+                previousMove_[k] = moved ? Vec2(poses[k].center - before[k].center) : Vec2(Vec2::Zero());
                 const Vec2 c[2] = {poses[k].robotI(), poses[k].robotJ()};
                 const Vec2 g[2] = {goalPoses_[k].robotI(), goalPoses_[k].robotJ()};
                 arrived_[k] = (c[0] - g[0]).norm() <= s && (c[1] - g[1]).norm() <= s;
@@ -286,6 +383,8 @@ namespace twinmcs
             {
                 const Vec2 d(x[4 * k + 2] - x[4 * k], x[4 * k + 3] - x[4 * k + 1]);
                 stick += StepFitness::stickTerm(d.norm(), length_);
+                numerator += fitness_.smoothPart(previousMove_[k], to[k].center - from[k].center,
+                                                 shorterArc(from[k].heading, to[k].heading), s);
             }
         }
         const double obstacleTerm = fitness_.obstacleTerm(pairChecker_->world(), to.data(), n, view_->time(scratch));

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The paper's reading of the step-wise planners (goal_term = straight, habitat = goal, recovery = none) still
+// The paper's reading of the step-wise planners (reading = paper: goal_term = straight, habitat = goal,
+// recovery = none, anytime = 0, step_patience = 0, skip_unchanged = 0, evaluations_per_step = 0) still
 // reproduces docs/results.md: `twinmcs bench` in that reading gives, run for run, the figures of the committed
 // reproduction (docs/results/static/runs.csv): the same status, fitness evaluations, and per pair the same
 // path length, steps and turns.
@@ -59,7 +60,7 @@ BOOST_AUTO_TEST_CASE(every_stepwise_planner_reproduces_the_committed_runs)
     // A generous limit: these planners stop on their own long before it, so the figures do not depend on it.
     const std::string args = "bench --scenarios scenarios/paper-static-10.yaml scenarios/paper-static-15.yaml "
                              "--planners twin-mcs,cs,icfa,abco,sda --seeds 2 --time-limit 120 --jobs 2 "
-                             "--param goal_term=straight --param habitat=goal --param recovery=none --param anytime=0 --out '" +
+                             "--param reading=paper --out '" +
                              out.string() + "'";
     BOOST_TEST_REQUIRE(cli.run(args, (out.string() + ".log")) == 0, CliRunner::slurp(out.string() + ".log"));
     const auto committed = readRuns("docs/results/static/runs.csv");

@@ -16,12 +16,16 @@
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/Exception.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include <boost/math/constants/constants.hpp>
+
 #include <array>
+#include <cstdint>
 #include <cmath>
 #include <memory>
 #include <string>
@@ -204,5 +208,96 @@ BOOST_AUTO_TEST_CASE(anytime_step_wise_planners_end_no_longer_than_their_first_p
         BOOST_TEST((planner->solve(ob::timedPlannerTerminationCondition(120.0)) == ob::PlannerStatus::EXACT_SOLUTION));
         BOOST_TEST(costs.size() == 1u, name);
         BOOST_TEST(stepwise->getImprovementCount() == 0u, name);
+    }
+}
+
+BOOST_AUTO_TEST_CASE(partial_shortcuts_straighten_one_component_and_keep_the_others)
+{
+    // Two points in R^2 as one compound state; point B must keep out of a disc of radius 20 at (50, 10).
+    auto a = std::make_shared<ob::RealVectorStateSpace>(2), b = std::make_shared<ob::RealVectorStateSpace>(2);
+    a->setBounds(-10.0, 110.0);
+    b->setBounds(-10.0, 110.0);
+    auto space = std::make_shared<ob::CompoundStateSpace>();
+    space->addSubspace(a, 1.0);
+    space->addSubspace(b, 1.0);
+    auto si = std::make_shared<ob::SpaceInformation>(space);
+    si->setStateValidityChecker([](const ob::State *s) {
+        const auto *pb = s->as<ob::CompoundState>()->as<ob::RealVectorStateSpace::StateType>(1);
+        return std::hypot(pb->values[0] - 50.0, pb->values[1] - 10.0) > 20.0;
+    });
+    si->setStateValidityCheckingResolution(0.001);
+    si->setup();
+    // A runs straight and evenly along y = 0; B goes up to (50, 60) and back down, 10 steps in all.
+    og::PathGeometric path(si);
+    ob::ScopedState<ob::CompoundStateSpace> s(space);
+    for (int k = 0; k <= 10; ++k)
+    {
+        const double t = k / 10.0;
+        s[0] = 100.0 * t;
+        s[1] = 0.0;
+        s[2] = 100.0 * t;
+        s[3] = 10.0 + 50.0 * (1.0 - std::abs(2.0 * t - 1.0));
+        path.append(s.get());
+    }
+    BOOST_TEST_REQUIRE(path.check());
+    auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(si);
+    const double before = path.cost(objective).value();
+    og::PathGeometric original(path);
+    const PathImprover improver(si, objective, 100.0);
+    ompl::RNG rng(3);
+    bool changed = false;
+    for (int round = 0; round < 20; ++round)
+        changed = improver.partialShortcut(path, ob::plannerNonTerminatingCondition(), rng) || changed;
+    BOOST_TEST(changed);
+    BOOST_TEST(path.cost(objective).value() < before);
+    BOOST_TEST(path.check());
+    BOOST_TEST_REQUIRE(path.getStateCount() == original.getStateCount());
+    for (std::size_t i = 0; i < path.getStateCount(); ++i)
+    {
+        const auto *now = path.getState(i)->as<ob::CompoundState>()->as<ob::RealVectorStateSpace::StateType>(0);
+        const auto *was = original.getState(i)->as<ob::CompoundState>()->as<ob::RealVectorStateSpace::StateType>(0);
+        // A straight, even component is what an interpolation gives already: it never changes.
+        BOOST_TEST(std::abs(now->values[0] - was->values[0]) < 1e-9);
+        BOOST_TEST(std::abs(now->values[1] - was->values[1]) < 1e-9);
+    }
+    BOOST_TEST(si->distance(path.getState(0), original.getState(0)) == 0.0);
+    BOOST_TEST(si->distance(path.getStates().back(), original.getStates().back()) == 0.0);
+    // On a space that is not compound there is nothing to do.
+    const ob::SpaceInformationPtr plain = discWorld();
+    og::PathGeometric flat = pathThrough(plain, {{10.0, 10.0}, {10.0, 90.0}, {90.0, 90.0}});
+    BOOST_TEST(!PathImprover(plain, std::make_shared<ob::PathLengthOptimizationObjective>(plain), 10.0)
+                    .partialShortcut(flat, ob::plannerNonTerminatingCondition(), rng));
+}
+
+BOOST_AUTO_TEST_CASE(shortcut_points_stay_within_the_bounds_of_so2)
+{
+    // SO(2) holds [-pi, pi): a shortcut point interpolated a rounding error past a state at -pi, coming from -pi / 2,
+    // would leave its bounds (and OMPL's SO2StateSpace::distance asserts on it).
+    auto space = std::make_shared<ob::SE2StateSpace>();
+    ob::RealVectorBounds bounds(2);
+    bounds.setLow(0.0);
+    bounds.setHigh(100.0);
+    space->setBounds(bounds);
+    auto si = std::make_shared<ob::SpaceInformation>(space);
+    si->setStateValidityChecker([](const ob::State *) { return true; });
+    si->setup();
+    auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(si);
+    const double pi = boost::math::constants::pi<double>();
+    for (std::uint_fast32_t seed = 1; seed <= 40; ++seed)
+    {
+        og::PathGeometric path(si);
+        ob::ScopedState<ob::SE2StateSpace> s(space);
+        for (int k = 0; k <= 12; ++k)
+        {
+            s->setXY(8.0 * k, k % 2 == 0 ? 10.0 : 30.0);
+            s->setYaw(k % 2 == 0 ? -pi : -0.5 * pi);
+            path.append(s.get());
+        }
+        const PathImprover improver(si, objective, 5.0);
+        ompl::RNG rng(seed);
+        for (int round = 0; round < 4; ++round)
+            improver.shortcut(path, ob::plannerNonTerminatingCondition(), rng);
+        for (const ob::State *state : path.getStates())
+            BOOST_TEST_REQUIRE(si->satisfiesBounds(state), "seed " << seed);
     }
 }

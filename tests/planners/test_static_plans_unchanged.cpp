@@ -2,7 +2,8 @@
 // A static scenario plans exactly as before planning among moving obstacles existed: the plans of fixed
 // seeds equal, waypoint by waypoint, the plan files written by the tool at commit 07e6f0c (before space-time
 // planning), kept in tests/data/golden/. Regenerate them only for an intended change of static planning.
-// The step-wise planners run in the paper's reading (goal_term = straight, habitat = goal, recovery = none),
+// The step-wise planners run in the paper's reading (reading = paper: goal_term = straight, habitat = goal,
+// recovery = none and the rest of StepwisePlanner::setReading),
 // the one docs/results.md reports: the guide, its habitat and the recovery leave that reading as it was.
 #define BOOST_TEST_MODULE static_plans_unchanged
 #include <boost/test/unit_test.hpp>
@@ -28,7 +29,7 @@ namespace
 
     std::vector<std::pair<std::string, std::string>> paperReading()
     {
-        return {{"goal_term", "straight"}, {"habitat", "goal"}, {"recovery", "none"}, {"anytime", "0"}};
+        return {{"reading", "paper"}};
     }
 
     void expectSamePlan(const std::string &planner, std::uint64_t seed)

@@ -342,3 +342,29 @@ BOOST_AUTO_TEST_CASE(planner_data_records_only_candidates_that_decoded)
     }
     BOOST_TEST(candidates > 0u);
 }
+
+BOOST_AUTO_TEST_CASE(reading_sets_the_papers_parameters_at_once_and_restores_the_defaults)
+{
+    const ScenarioSetup setup(loadScenario("scenarios/open.yaml"));
+    StepwisePlanner planner(setup.spaceInformation(), "Stepwise", std::make_shared<RandomSearch>());
+    BOOST_TEST(planner.getReading() == "guided");
+    BOOST_TEST_REQUIRE(planner.params().setParam("reading", "paper"));
+    BOOST_TEST(planner.getGoalTerm() == "straight");
+    BOOST_TEST(planner.getHabitat() == "goal");
+    BOOST_TEST(planner.getRecovery() == "none");
+    BOOST_TEST(!planner.getAnytime());
+    BOOST_TEST(planner.getStepPatience() == 0u);
+    BOOST_TEST(!planner.getSkipUnchanged());
+    BOOST_TEST(planner.getEvaluationsPerStep() == 0u);
+    BOOST_TEST(planner.getReading() == "paper");
+    // One parameter set afterwards makes it neither.
+    BOOST_TEST_REQUIRE(planner.params().setParam("anytime", "1"));
+    BOOST_TEST(planner.getReading() == "custom");
+    BOOST_TEST_REQUIRE(planner.params().setParam("reading", "guided"));
+    BOOST_TEST(planner.getReading() == "guided");
+    BOOST_TEST(planner.getGoalTerm() == "guide");
+    BOOST_TEST(planner.getStepPatience() == StepwisePlanner::kDefaultStepPatience);
+    BOOST_TEST(planner.getEvaluationsPerStep() == StepwisePlanner::kDefaultEvaluationsPerStep);
+    BOOST_CHECK_EXCEPTION(planner.setReading("papers"), ompl::Exception,
+                          [](const ompl::Exception &e) { return mentions(e, "reading", "papers"); });
+}

@@ -314,3 +314,25 @@ BOOST_AUTO_TEST_CASE(a_pair_a_step_from_its_goal_behind_a_wall_goes_round_it)
     for (const Violation &v : PlanValidator(setup.scenario()).validate(plan))
         BOOST_TEST(false, v.what);
 }
+
+BOOST_AUTO_TEST_CASE(a_prioritised_step_whose_motion_is_refused_searches_again)
+{
+    // A full step east lands clear of the plate, but the stick's sweep crosses it: the joint step searches again
+    // with motions checked, and so must the prioritised step (before, pair 1 waited until the run ended with no
+    // progress).
+    const ScenarioSetup setup(loadScenario("tests/data/plate-ahead.yaml"));
+    for (const std::string stepping : {"joint", "prioritised"})
+    {
+        auto planner = std::make_shared<TwinMCS>(setup.spaceInformation());
+        BOOST_TEST_REQUIRE(planner->params().setParam("reading", "paper"));
+        BOOST_TEST_REQUIRE(planner->params().setParam("obstacle_weight", "0"));
+        BOOST_TEST_REQUIRE(planner->params().setParam("stepping", stepping));
+        const ob::ProblemDefinitionPtr pdef = setup.makeProblemDefinition();
+        planner->setProblemDefinition(pdef);
+        BOOST_TEST_REQUIRE((planner->solve(60.0) == ob::PlannerStatus::EXACT_SOLUTION), stepping);
+        const Plan plan =
+            setup.makePlan(*pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>(), "twin-mcs", 1, 0.0);
+        for (const Violation &v : PlanValidator(setup.scenario()).validate(plan))
+            BOOST_TEST(false, stepping << ": " << v.what);
+    }
+}

@@ -34,6 +34,18 @@ namespace twinmcs
          * compared at equal cost.
          */
         std::size_t maxEvaluations{0};
+        /**
+         * Convergence: 0 (default) is off; n > 0 also ends the search after n evaluations in a row that find
+         * nothing better than the best so far (or when the budget is spent, whichever comes first).
+         */
+        std::size_t patience{0};
+        /**
+         * False (default): every egg is evaluated. True: an egg equal to its nest in every variable (a local walk
+         * in which no variable switched) keeps its nest's fitness without an evaluation; the fitness is a
+         * function of the point, so only the count of evaluations changes (population methods that lay eggs:
+         * CS, MCS).
+         */
+        bool skipUnchanged{false};
     };
 
     /** What an optimiser found. */

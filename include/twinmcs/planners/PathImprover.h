@@ -17,7 +17,10 @@ namespace twinmcs
      * accepts the motion and the objective's cost falls: Geraerts & Overmars 2007, Hauser & Ng-Thow-Hing 2010,
      * as OMPL's PathSimplifier::shortcutPath does, here drawn from the caller's generator so that a seeded
      * planner gives the same path), each result cut again into steps no longer than the step size and checked
-     * whole. A round that brings no better cost is a miss.
+     * whole. A round that brings no better cost is a miss. On a compound space (several robot pairs) a round
+     * also makes partial shortcuts (setPartial()): one subspace's component is straightened between two states
+     * while the others keep their motions (Geraerts & Overmars 2007, OMPL's PathSimplifier::partialShortcutPath),
+     * so that one pair's detour can be cut where the other pair's path has a corner.
      */
     class PathImprover
     {
@@ -49,6 +52,20 @@ namespace twinmcs
                       ompl::RNG &rng) const;
 
         /**
+         * One round of partial shortcuts on `path` (as many attempts as it has states, at least 8), polling `ptc`:
+         * two states i < j - 1 and one subspace drawn at random, that subspace's component of the states between
+         * them replaced by the interpolation between its values at i and j (evenly by index), kept when the
+         * objective's cost falls and the validator accepts every state and motion between i and j. Does nothing
+         * on a space that is not compound or has one subspace.
+         * @return true if the path changed (then its cost under the objective is lower).
+         */
+        bool partialShortcut(ompl::geometric::PathGeometric &path, const ompl::base::PlannerTerminationCondition &ptc,
+                             ompl::RNG &rng) const;
+        /** True (default): every round also makes partial shortcuts; false: whole-state shortcuts only. */
+        void setPartial(bool partial) { partial_ = partial; }
+        bool getPartial() const { return partial_; }
+
+        /**
          * Cuts every segment of `path` into equal pieces no longer than `stepSize` in the space's distance (a
          * segment shorter than kSame is dropped), each
          * piece checked again with the motion validator (a segment whose pieces it does not accept is kept whole:
@@ -69,5 +86,6 @@ namespace twinmcs
         ompl::base::SpaceInformationPtr si_;
         ompl::base::OptimizationObjectivePtr objective_;
         double stepSize_;
+        bool partial_{true};
     };
 }  // namespace twinmcs

@@ -5,6 +5,7 @@
 #include <twinmcs/model/PairPose.h>
 #include <twinmcs/model/Vec2.h>
 
+#include <cmath>
 #include <cstddef>
 
 namespace twinmcs
@@ -31,7 +32,7 @@ namespace twinmcs
     class StepFitness
     {
     public:
-        /** w_g = 1, w1 = w2 = 0.5, D_th = 10 px, collision penalty 1e6. */
+        /** w_g = 1, w1 = w2 = 0.5, D_th = 10 px, collision penalty 1e6, no smoothness term (w_s = 0). */
         StepFitness() = default;
 
         /** w_g, >= 0 and finite. @throws ompl::Exception naming goal_weight and the value otherwise. */
@@ -47,6 +48,12 @@ namespace twinmcs
         void setClearanceThreshold(double threshold);
         double getClearanceThreshold() const { return clearanceThreshold_; }
         /**
+         * w_s, >= 0 and finite: the weight of the smoothness term, which is not the paper's (docs/algorithms.md,
+         * "Smooth steps"). @throws ompl::Exception naming smooth_weight and the value otherwise.
+         */
+        void setSmoothWeight(double weight);
+        double getSmoothWeight() const { return smoothWeight_; }
+        /**
          * The penalty added to an invalid (colliding) candidate, > 0 and finite; candidates at or above it are
          * never chosen. @throws ompl::Exception naming collision_penalty and the value otherwise.
          */
@@ -59,6 +66,27 @@ namespace twinmcs
         static double goalPart(const Vec2 &current, const Vec2 &candidate, const Vec2 &goal)
         {
             return (candidate - current).norm() + (goal - candidate).norm();
+        }
+
+        /**
+         * One pair's smoothness part of the goal term's numerator, px: w_s s (|angle between the previous step's
+         * centre move and this one's| + |heading change|), the angles in rad, s the step size in px; the
+         * direction change counts only when both moves are longer than 1e-6 px. A turn of 1 rad then costs what
+         * w_s steps of extra travel would, wherever the pair is, so that straight continuation wins the ties of
+         * the goal term (which only grows with the square of a small deviation).
+         */
+        double smoothPart(const Vec2 &previousMove, const Vec2 &move, double headingChange, double step) const
+        {
+            if (!(smoothWeight_ > 0.0))
+                return 0.0;
+            constexpr double kStill = 1e-6;
+            double change = headingChange < 0.0 ? -headingChange : headingChange;
+            if (previousMove.norm() > kStill && move.norm() > kStill)
+            {
+                const double cross = previousMove.x() * move.y() - previousMove.y() * move.x();
+                change += std::atan2(cross < 0.0 ? -cross : cross, previousMove.dot(move));
+            }
+            return smoothWeight_ * step * change;
         }
 
         /** One pair's stick-length term | |C_i' - C_j'| - l | / l for a proposed separation (px); l > 0. */
@@ -95,5 +123,6 @@ namespace twinmcs
         double obstacleWeight_{0.5};
         double clearanceThreshold_{10.0};
         double collisionPenalty_{1e6};
+        double smoothWeight_{0.0};
     };
 }  // namespace twinmcs

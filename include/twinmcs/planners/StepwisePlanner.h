@@ -78,6 +78,13 @@ namespace twinmcs
     class StepwisePlanner : public ompl::base::Planner
     {
     public:
+        /** evaluations_per_step's default. */
+        static constexpr unsigned int kDefaultEvaluationsPerStep = 0;
+        /** step_patience's default. */
+        static constexpr unsigned int kDefaultStepPatience = 0;
+        /** smooth_weight's default. */
+        static constexpr double kDefaultSmoothWeight = 0.0;
+
         /**
          * @param si the space information; @param name the planner's name; @param optimizer the per-step
          *        optimiser.
@@ -136,8 +143,9 @@ namespace twinmcs
         /**
          * Several pairs: "joint" (default): one search over all pairs' centres (4 numbers a pair), one certified
          * check of the joint motion; "prioritised": the pairs search in order, each with its own 4 numbers,
-         * the earlier pairs at their chosen next poses, then the joint motion is checked (twice the
-         * evaluations a step for two pairs). @throws ompl::Exception naming stepping and the value otherwise.
+         * the earlier pairs at their chosen next poses (a pair whose chosen motion is refused searches again
+         * with the motion checked for every candidate, as the joint step does), then the joint motion is checked
+         * (twice the evaluations a step for two pairs). @throws ompl::Exception naming stepping and the value otherwise.
          */
         void setStepping(const std::string &stepping);
         std::string getStepping() const { return prioritised_ ? "prioritised" : "joint"; }
@@ -152,6 +160,35 @@ namespace twinmcs
          */
         void setEvaluationsPerStep(unsigned int evaluations) { evaluationsPerStep_ = evaluations; }
         unsigned int getEvaluationsPerStep() const { return evaluationsPerStep_; }
+
+        /**
+         * Convergence of a step's search (StepProblem::patience): 0 is off (the paper's reading: the optimiser's
+         * iteration budget, or evaluations_per_step); n > 0 also ends the search after n evaluations in a row
+         * that find no better candidate than the best so far. Default kDefaultStepPatience.
+         */
+        void setStepPatience(unsigned int evaluations) { stepPatience_ = evaluations; }
+        unsigned int getStepPatience() const { return stepPatience_; }
+
+        /**
+         * True (default): an egg equal to its nest (a local walk in which no variable switched, about a tenth
+         * of MCS's local walk with 8 variables) keeps its nest's fitness without being evaluated again; false is
+         * the paper's reading, which counts those evaluations too. The path is the same either way unless an
+         * evaluation budget or a patience is set (it then buys other evaluations).
+         */
+        void setSkipUnchanged(bool skip) { skipUnchanged_ = skip; }
+        bool getSkipUnchanged() const { return skipUnchanged_; }
+
+        /**
+         * Sets every parameter that distinguishes the two readings at once: "paper" is the reading of Sahu, Das
+         * and Kabat that docs/results.md reproduces (goal_term = straight, habitat = goal, recovery = none,
+         * anytime = 0, step_patience = 0, skip_unchanged = 0, evaluations_per_step = 0, smooth_weight = 0);
+         * "guided" restores
+         * the defaults of all of them. Parameters set after it override it.
+         * @throws ompl::Exception naming reading and the value for anything else.
+         */
+        void setReading(const std::string &reading);
+        /** "paper" or "guided" when those parameters are one reading's, "custom" otherwise. */
+        std::string getReading() const;
 
         /**
          * The goal term of the fitness: "guide" (default): each pair's cost-to-go to its goal over the poses it
@@ -216,6 +253,12 @@ namespace twinmcs
         void setAnytimePatience(unsigned int rounds);
         /** Default 3. */
         unsigned int getAnytimePatience() const { return anytimePatience_; }
+        /**
+         * True (default): the anytime rounds also make partial shortcuts, one pair's component at a time
+         * (PathImprover::partialShortcut); false: whole-state shortcuts only.
+         */
+        void setAnytimePartial(bool partial) { anytimePartial_ = partial; }
+        bool getAnytimePartial() const { return anytimePartial_; }
 
         /**
          * The guide's lattice spacing, px (0, the default: the finest that keeps guide_cells).
@@ -233,6 +276,14 @@ namespace twinmcs
         void setGuideCells(unsigned int cells);
         unsigned int getGuideCells() const { return static_cast<unsigned int>(guideOptions_.maxCells()); }
 
+        /**
+         * How many pairs' guides are built at once, in threads of their own (the guides do not depend on one
+         * another; the same guides whatever the number). Default: the machine's hardware threads
+         * (std::thread::hardware_concurrency), at least 1. @throws ompl::Exception naming guide_threads unless >= 1.
+         */
+        void setGuideThreads(unsigned int threads);
+        unsigned int getGuideThreads() const { return guideThreads_; }
+
         /** Candidates kept per step for getPlannerData() (0: none); default 8. */
         void setCandidateSamples(unsigned int samples) { candidateSamples_ = samples; }
         unsigned int getCandidateSamples() const { return candidateSamples_; }
@@ -247,6 +298,9 @@ namespace twinmcs
         void setClearanceThreshold(double d) { fitness_.setClearanceThreshold(d); }
         double getClearanceThreshold() const { return fitness_.getClearanceThreshold(); }
         void setCollisionPenalty(double p) { fitness_.setCollisionPenalty(p); }
+        /** w_s (StepFitness::smoothPart; robot pairs only); default kDefaultSmoothWeight, 0 in the paper's reading. */
+        void setSmoothWeight(double w) { fitness_.setSmoothWeight(w); }
+        double getSmoothWeight() const { return fitness_.getSmoothWeight(); }
         double getCollisionPenalty() const { return fitness_.getCollisionPenalty(); }
         const StepFitness &fitness() const { return fitness_; }
 
@@ -416,9 +470,13 @@ namespace twinmcs
         unsigned int yieldCells_{20000};
         bool anytime_{true};
         unsigned int anytimePatience_{3};
+        bool anytimePartial_{true};
         PairGuideOptions guideOptions_{};
         unsigned int candidateSamples_{8};
-        unsigned int evaluationsPerStep_{0};
+        unsigned int guideThreads_{1};
+        unsigned int evaluationsPerStep_{kDefaultEvaluationsPerStep};
+        unsigned int stepPatience_{kDefaultStepPatience};
+        bool skipUnchanged_{true};
 
         // Problem reading (set in prepare()).
         const PairValidityChecker *pairChecker_{nullptr};
@@ -432,6 +490,8 @@ namespace twinmcs
         std::array<bool, PairStateView::kMaxPairs> arrived_{};
         std::array<bool, PairStateView::kMaxPairs> fixed_{};
         PairStateView::Poses fixedPoses_{};
+        /** Each pair's centre move of the path's last step (zero before the first), px. */
+        std::array<Vec2, PairStateView::kMaxPairs> previousMove_{};
         bool prioritised_{false};
         unsigned int dimension_{0};
         bool clearanceAvailable_{false};
