@@ -127,7 +127,8 @@ namespace twinmcs
         problem.upper.resize(dimension_);
         problem.initial.resize(dimension_);
         problem.maxEvaluations = evaluationsPerStep_;
-        problem.patience = stepPatience_;
+        // A budget is spent exactly (comparisons at equal cost): no patience beside it.
+        problem.patience = evaluationsPerStep_ > 0 ? 0 : stepPatience_;
         problem.skipUnchanged = skipUnchanged_;
         const double s = stepSize_;
         if (view_)

@@ -81,9 +81,9 @@ namespace twinmcs
         /** evaluations_per_step's default. */
         static constexpr unsigned int kDefaultEvaluationsPerStep = 0;
         /** step_patience's default. */
-        static constexpr unsigned int kDefaultStepPatience = 0;
+        static constexpr unsigned int kDefaultStepPatience = 100;
         /** smooth_weight's default. */
-        static constexpr double kDefaultSmoothWeight = 0.0;
+        static constexpr double kDefaultSmoothWeight = 1.0;
 
         /**
          * @param si the space information; @param name the planner's name; @param optimizer the per-step
@@ -164,7 +164,8 @@ namespace twinmcs
         /**
          * Convergence of a step's search (StepProblem::patience): 0 is off (the paper's reading: the optimiser's
          * iteration budget, or evaluations_per_step); n > 0 also ends the search after n evaluations in a row
-         * that find no better candidate than the best so far. Default kDefaultStepPatience.
+         * that find no better candidate than the best so far. Not used beside evaluations_per_step (a budget is
+         * spent exactly). Default kDefaultStepPatience.
          */
         void setStepPatience(unsigned int evaluations) { stepPatience_ = evaluations; }
         unsigned int getStepPatience() const { return stepPatience_; }
