@@ -19,7 +19,7 @@ namespace twinmcs
         specs_.approximateSolutions = true;
         specs_.optimizingPaths = anytime_;
         specs_.directed = true;
-        specs_.multithreaded = false;
+        specs_.multithreaded = guideThreads_ > 1;
         specs_.canReportIntermediateSolutions = anytime_;
 
         declareParam<double>("step_size", this, &StepwisePlanner::setStepSize, &StepwisePlanner::getStepSize,
@@ -206,6 +206,7 @@ namespace twinmcs
         if (threads < 1)
             throw ompl::Exception(getName(), "guide_threads must be >= 1, got " + std::to_string(threads));
         guideThreads_ = threads;
+        specs_.multithreaded = threads > 1;
     }
 
     void StepwisePlanner::setReading(const std::string &reading)

@@ -231,19 +231,33 @@ namespace twinmcs
                 return true;
             // Scale the coordinate offsets until the distance moved is s: a few fixed-point iterations, as the
             // distance need not be linear in them (angles wrap, bounds clip).
-            double k = s / moved;
             scratchReals_.resize(dimension_);
-            for (int it = 0; it < 4; ++it)
-            {
+            const auto scaled = [&](double k) {
                 for (unsigned int v = 0; v < dimension_; ++v)
                     scratchReals_[v] = currentReals_[v] + k * (x[v] - currentReals_[v]);
                 space->copyFromReals(out, scratchReals_);
                 si_->enforceBounds(out);
-                const double d = si_->distance(current, out);
+                return si_->distance(current, out);
+            };
+            double k = s / moved, d = moved;
+            for (int it = 0; it < 4; ++it)
+            {
+                d = scaled(k);
                 if (!(d > 0.0) || std::abs(d - s) <= 1e-6 * s)
                     break;
                 k *= s / d;
             }
+            if (!(d > s * (1.0 + 1e-6)))
+                return true;
+            // Across an angle wrap the distance need not grow with the scale, and the iteration can end past s:
+            // bisect for the largest scale below k that moves at most s.
+            double lo = 0.0, hi = k;
+            for (int it = 0; it < 40; ++it)
+            {
+                const double mid = 0.5 * (lo + hi);
+                (scaled(mid) <= s ? lo : hi) = mid;
+            }
+            scaled(lo);
             return true;
         }
         PairStateView::Poses from, to;

@@ -18,6 +18,7 @@
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/goals/GoalRegion.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/util/Console.h>
@@ -334,5 +335,37 @@ BOOST_AUTO_TEST_CASE(a_prioritised_step_whose_motion_is_refused_searches_again)
             setup.makePlan(*pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>(), "twin-mcs", 1, 0.0);
         for (const Violation &v : PlanValidator(setup.scenario()).validate(plan))
             BOOST_TEST(false, stepping << ": " << v.what);
+    }
+}
+
+BOOST_AUTO_TEST_CASE(generic_steps_stay_within_the_step_size_across_the_angle_wrap)
+{
+    // SE(2), headings near pi: a step's box of +-step_size per coordinate crosses the wrap, where the distance moved
+    // is not monotone in the scale of the offsets; no step may be longer than step_size all the same.
+    auto space = std::make_shared<ob::SE2StateSpace>();
+    ob::RealVectorBounds bounds(2);
+    bounds.setLow(0.0);
+    bounds.setHigh(100.0);
+    space->setBounds(bounds);
+    ompl::geometric::SimpleSetup ss(space);
+    ss.setStateValidityChecker([](const ob::State *) { return true; });
+    ob::ScopedState<ob::SE2StateSpace> start(space), goal(space);
+    start->setXY(10.0, 10.0);
+    start->setYaw(3.0);
+    goal->setXY(90.0, 80.0);
+    goal->setYaw(-3.0);
+    ss.setStartAndGoalStates(start, goal, 1.0);
+    for (const double step : {2.0, 5.0, 9.0})
+    {
+        auto planner = std::make_shared<TwinMCS>(ss.getSpaceInformation());
+        planner->setStepSize(step);
+        planner->setAnytime(false);
+        ss.setPlanner(planner);
+        ss.clear();
+        BOOST_TEST_REQUIRE((ss.solve(20.0) == ob::PlannerStatus::EXACT_SOLUTION), "step " << step);
+        const auto &path = ss.getSolutionPath();
+        for (std::size_t i = 1; i < path.getStateCount(); ++i)
+            BOOST_TEST(ss.getSpaceInformation()->distance(path.getState(i - 1), path.getState(i)) <= step * (1.0 + 1e-6),
+                       "step " << step << ", segment " << i);
     }
 }
