@@ -23,7 +23,7 @@ mkdir -p "$work" "$out"
 settings=(
   "c0 step_patience=0" "c400 step_patience=400" "c200 step_patience=200" "c100" "c50 step_patience=50"
   "c25 step_patience=25" "b1000 evaluations_per_step=1000" "b100 evaluations_per_step=100"
-  "c100s0 smooth_weight=0" "c100a0 anytime=0"
+  "c100s0 smooth_weight=0" "c100a0 anytime=0" "c100a0s0 anytime=0 smooth_weight=0"
 )
 names=()
 for setting in "${settings[@]}"; do
