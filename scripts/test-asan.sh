@@ -24,8 +24,9 @@ cmake --build "$build" -j"${TWINMCS_BUILD_JOBS:-$(nproc)}"
 built=$SECONDS
 
 export ASAN_OPTIONS="detect_leaks=1:check_initialization_order=1:strict_string_checks=1"
-# Tests that repeat random trials run fewer of them here (tests/validity/test_cross_check.cpp: half).
-export TWINMCS_TEST_SCALE=0.5
+# Tests that repeat random trials run fewer of them here (tests/TestScale.h: the thread-safety test a quarter, the
+# cross-check half, its floor).
+export TWINMCS_TEST_SCALE=0.25
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 # Leaks inside system libraries (cairo's and fontconfig's caches); see the file.
 export LSAN_OPTIONS="suppressions=$root/cmake/lsan.supp:print_suppressions=0"
@@ -37,6 +38,8 @@ export CXX=clang++ CXXFLAGS="$sanitizers" LDFLAGS="$sanitizers"
 cd "$build"
 # The tests labelled "long" are left out: the sweep of every step-wise planner over the generated worlds (its
 # Twin-MCS share, labelled "sanitizer", runs here instead) and the CLI sweep of every planner over the paper
-# scenarios, whose time limits do not hold under the sanitizers on a loaded machine.
-ctest --output-on-failure -j"${TWINMCS_TEST_JOBS:-$(nproc)}" -LE long
+# scenarios, whose time limits do not hold under the sanitizers on a loaded machine. So is the golden comparison
+# of the paper's reading ("golden"): its figures are the release build's, and the same code runs here in the
+# static-plans test.
+ctest --output-on-failure -j"${TWINMCS_TEST_JOBS:-$(nproc)}" -LE "long|golden"
 echo "test-asan: build ${TWINMCS_BUILD_JOBS:-$(nproc)} jobs $((built - start)) s, ctest $((SECONDS - built)) s"

@@ -17,4 +17,6 @@ twinmcs_add_test(test_cli_bench_command SOURCES test_bench_command.cpp LIBS twin
 twinmcs_add_test(test_cli_atomic_outputs SOURCES test_atomic_outputs.cpp LIBS Boost::filesystem)
 twinmcs_add_test(test_cli_paper_reading_reproduces SOURCES test_paper_reading_reproduces.cpp
   LIBS Boost::filesystem)
-set_tests_properties(test_cli_paper_reading_reproduces PROPERTIES TIMEOUT 900 COST 50)
+# Labelled golden: its figures are the release build's; the sanitizer suite leaves it out (the same code runs
+# there in test_planners_static_plans_unchanged).
+set_tests_properties(test_cli_paper_reading_reproduces PROPERTIES TIMEOUT 900 COST 50 LABELS golden)

@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #define BOOST_TEST_MODULE cross_check
+#include "../TestScale.h"
+
 #include <boost/test/unit_test.hpp>
 
 #include <twinmcs/model/ModelError.h>
@@ -604,13 +606,11 @@ namespace twinmcs
         // Six random worlds with `pairCount` pairs each, motionsPerWorld() random motions in each, from its own seed; prints
         // and checks the counts (each kind of outcome must occur often enough for the comparison to mean
         // something).
-        // Random motions per world: 200, scaled by TWINMCS_TEST_SCALE in (0, 1] when it is set (the sanitizer
-        // suite, scripts/test-asan.sh, runs half), at least 100.
+        // Random motions per world: 200, scaled by TWINMCS_TEST_SCALE (tests/TestScale.h; the sanitizer suite runs a
+        // quarter), at least 100 (fewer make the rarer outcomes too few for the counts checked below).
         int motionsPerWorld()
         {
-            const char *text = std::getenv("TWINMCS_TEST_SCALE");
-            const double scale = text != nullptr ? std::atof(text) : 1.0;
-            return scale > 0.0 && scale < 1.0 ? std::max(100, static_cast<int>(200 * scale)) : 200;
+            return static_cast<int>(twinmcs_test::scaledTrials(200, 100));
         }
 
         void validatorsAgreeOnRandomMotions(std::size_t pairCount, std::uint_fast32_t seed)

@@ -7,6 +7,8 @@
 // Not compared: OMPL's MotionValidator counters (valid_, invalid_), plain members of OMPL's base class that
 // every checkMotion() increments; they are statistics, not answers, and concurrent increments may lose counts.
 #define BOOST_TEST_MODULE thread_safety
+#include "../TestScale.h"
+
 #include <boost/test/unit_test.hpp>
 
 #include <twinmcs/io/ScenarioLoader.h>
@@ -33,8 +35,9 @@ namespace twinmcs
 {
     namespace
     {
-        constexpr std::size_t kStates = 20000;
-        constexpr std::size_t kMotions = 5000;
+        // Scaled by TWINMCS_TEST_SCALE (tests/TestScale.h; the sanitizer suite runs a quarter).
+        const std::size_t kStates = twinmcs_test::scaledTrials(20000, 2000);
+        const std::size_t kMotions = twinmcs_test::scaledTrials(5000, 500);
         constexpr unsigned int kThreads = 4;
         /** Rounds of concurrent answering, each with fresh shuffles. */
         constexpr unsigned int kRounds = 3;
