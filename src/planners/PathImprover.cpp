@@ -170,7 +170,8 @@ namespace twinmcs
                 si_->copyState(s, states[k]);
                 sub->interpolate(part(states[i]), part(states[j]), static_cast<double>(k - i) / static_cast<double>(j - i),
                                  s->as<ompl::base::CompoundState>()->components[c]);
-                // Back within bounds: an end may hold its heading a rounding error past pi (a goal sample).
+                // Back within bounds, as shortcut() does: an interpolated heading may land a rounding error outside
+                // SO(2)'s [-pi, pi).
                 si_->enforceBounds(s);
                 now = objective_->combineCosts(now, objective_->motionCost(k == i + 1 ? states[i] : between[k - i - 2], s));
             }

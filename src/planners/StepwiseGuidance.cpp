@@ -40,18 +40,15 @@ namespace twinmcs
         // The pairs' guides are independent: up to guide_threads of them are built at once. Only this thread
         // polls the termination condition; the others watch `stop`, which it sets when the condition fires.
         std::atomic<bool> stop{false};
-        const auto build = [&](std::size_t k, bool polling) {
-            guides_[k] = GuideCache::get(pairChecker_->sharedWorld(), goalPoses_[k], options, nullptr, [&] {
-                if (polling && !stop && ptc())
-                    stop = true;
-                return stop.load();
-            });
-        };
         std::vector<std::exception_ptr> failures(n);
         const auto guarded = [&](std::size_t k, bool polling) {
             try
             {
-                build(k, polling);
+                guides_[k] = GuideCache::get(pairChecker_->sharedWorld(), goalPoses_[k], options, nullptr, [&] {
+                    if (polling && !stop && ptc())
+                        stop = true;
+                    return stop.load();
+                });
             }
             catch (...)
             {

@@ -39,6 +39,12 @@ namespace twinmcs
             throw ompl::Exception(getName(), "has neither a per-step optimiser nor its own step rule");
         if (view_ && prioritised_ && view_->pairCount() > 1)
             return prioritisedStep(current, problem, next, ptc);
+        return searchWithMotion(current, problem, next, ptc);
+    }
+
+    bool StepwisePlanner::searchWithMotion(const ompl::base::State *current, StepProblem &problem,
+                                           ompl::base::State *next, const ompl::base::PlannerTerminationCondition &ptc)
+    {
         StepResult result = optimizer_->minimize(problem, rng_, ptc);
         evaluations_ += result.evaluations;
         const bool found = !fitness_.isPenalized(result.fitness) && decode(result.best, current, next);
@@ -51,6 +57,7 @@ namespace twinmcs
         strictMotion_ = true;
         result = optimizer_->minimize(problem, rng_, ptc);
         evaluations_ += result.evaluations;
+        strictMotion_ = false;
         return !fitness_.isPenalized(result.fitness) && decode(result.best, current, next) &&
                si_->checkMotion(current, next);
     }
@@ -92,21 +99,9 @@ namespace twinmcs
                     problem.initial[i] = m == k ? joint.initial[i] : fixedValue;
                 }
             }
-            StepResult result = optimizer_->minimize(problem, rng_, ptc);
-            evaluations_ += result.evaluations;
-            bool found = !fitness_.isPenalized(result.fitness) && decode(result.best, current, next);
-            // As in the joint step: a valid pose whose motion is refused is searched for again with the motion
-            // checked for every candidate (the pairs before k at their chosen poses, the others still).
-            if (found && !ptc && !si_->checkMotion(current, next))
-            {
-                strictMotion_ = true;
-                result = optimizer_->minimize(problem, rng_, ptc);
-                evaluations_ += result.evaluations;
-                strictMotion_ = false;
-                found = !fitness_.isPenalized(result.fitness) && decode(result.best, current, next) &&
-                        si_->checkMotion(current, next);
-            }
-            if (found)
+            // As in the joint step, a valid pose whose motion is refused is searched for again with the motion
+            // checked (the pairs before k at their chosen poses, the others still).
+            if (searchWithMotion(current, problem, next, ptc))
             {
                 PairStateView::Poses decoded;
                 view_->read(next, decoded);

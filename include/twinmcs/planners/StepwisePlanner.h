@@ -406,6 +406,13 @@ namespace twinmcs
         bool straightToGoal(const ompl::base::State *current, const PairStateView::Poses &poses, std::size_t k);
         /** Fills the box and initial decision of a step (and which pairs go straight to their goals). */
         void makeBox(const ompl::base::State *current, StepProblem &problem);
+        /**
+         * One search of `problem` decoded into `next`; when the chosen state is valid but the motion to it is
+         * refused, a second search with the motion checked for every candidate. @return true if `next` is
+         * reached from `current` by a valid motion.
+         */
+        bool searchWithMotion(const ompl::base::State *current, StepProblem &problem, ompl::base::State *next,
+                              const ompl::base::PlannerTerminationCondition &ptc);
         /** One prioritised step of all pairs into `next`; false if the joint motion is not valid (a wait). */
         bool prioritisedStep(const ompl::base::State *current, StepProblem &problem, ompl::base::State *next,
                              const ompl::base::PlannerTerminationCondition &ptc);
