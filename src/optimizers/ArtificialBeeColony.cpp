@@ -3,6 +3,8 @@
 
 #include "OptimizerSupport.h"
 
+#include <twinmcs/optimizers/OptimizerParameters.h>
+
 #include <ompl/util/Exception.h>
 
 #include <algorithm>
@@ -159,5 +161,15 @@ namespace twinmcs
 
         best.report(result);
         return result;
+    }
+
+    void ArtificialBeeColony::declareParameters(OptimizerParameters &table)
+    {
+        table.add<unsigned int>("food_sources", "2:1:1000", [this](unsigned int v) { setFoodSourceCount(v); },
+                       [this] { return static_cast<unsigned int>(getFoodSourceCount()); });
+        table.add<unsigned int>("trial_limit", "1:1:10000", [this](unsigned int v) { setTrialLimit(v); },
+                       [this] { return static_cast<unsigned int>(getTrialLimit()); });
+        table.add<unsigned int>("max_iterations", "1:1:10000", [this](unsigned int v) { setMaxIterations(v); },
+                       [this] { return static_cast<unsigned int>(getMaxIterations()); });
     }
 }  // namespace twinmcs

@@ -3,6 +3,8 @@
 
 #include "OptimizerSupport.h"
 
+#include <twinmcs/optimizers/OptimizerParameters.h>
+
 #include <ompl/util/Exception.h>
 
 #include <cmath>
@@ -126,5 +128,19 @@ namespace twinmcs
 
         pop.report(result);
         return result;
+    }
+
+    void CuckooSearch::declareParameters(OptimizerParameters &table)
+    {
+        table.add<unsigned int>("nests", "2:1:1000", [this](unsigned int v) { setNestCount(v); },
+                       [this] { return static_cast<unsigned int>(getNestCount()); });
+        table.add<double>("discovery_probability", "0.01:0.01:0.99", [this](double v) { setDiscoveryProbability(v); },
+                       [this] { return static_cast<double>(getDiscoveryProbability()); });
+        table.add<double>("beta", "0.1:0.1:1.9", [this](double v) { setLevyExponent(v); },
+                       [this] { return static_cast<double>(getLevyExponent()); });
+        table.add<double>("step_scale", "0.001:0.001:10.", [this](double v) { setStepScale(v); },
+                       [this] { return static_cast<double>(getStepScale()); });
+        table.add<unsigned int>("max_iterations", "1:1:10000", [this](unsigned int v) { setMaxIterations(v); },
+                       [this] { return static_cast<unsigned int>(getMaxIterations()); });
     }
 }  // namespace twinmcs

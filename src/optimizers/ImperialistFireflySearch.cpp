@@ -3,6 +3,8 @@
 
 #include "OptimizerSupport.h"
 
+#include <twinmcs/optimizers/OptimizerParameters.h>
+
 #include <ompl/util/Exception.h>
 
 #include <algorithm>
@@ -360,5 +362,35 @@ namespace twinmcs
 
         best.report(result);
         return result;
+    }
+
+    void ImperialistFireflySearch::declareParameters(OptimizerParameters &table)
+    {
+        table.add<unsigned int>("population", "2:1:1000", [this](unsigned int v) { setCountryCount(v); },
+                       [this] { return static_cast<unsigned int>(getCountryCount()); });
+        table.add<unsigned int>("imperialists", "1:1:100", [this](unsigned int v) { setImperialistCount(v); },
+                       [this] { return static_cast<unsigned int>(getImperialistCount()); });
+        table.add<unsigned int>("max_iterations", "1:1:10000", [this](unsigned int v) { setMaxIterations(v); },
+                       [this] { return static_cast<unsigned int>(getMaxIterations()); });
+        table.add<double>("beta0", "0.:0.05:1.", [this](double v) { setBeta0(v); },
+                       [this] { return static_cast<double>(getBeta0()); });
+        table.add<double>("beta_min", "0.:0.05:1.", [this](double v) { setBetaMin(v); },
+                       [this] { return static_cast<double>(getBetaMin()); });
+        table.add<double>("gamma", "0.:0.1:100.", [this](double v) { setGamma(v); },
+                       [this] { return static_cast<double>(getGamma()); });
+        table.add<double>("randomization", "0.:0.05:10.", [this](double v) { setRandomization(v); },
+                       [this] { return static_cast<double>(getRandomization()); });
+        table.addChoice<RandomWalk>("random_walk", {{"position", RandomWalk::Position}, {"fixed", RandomWalk::Fixed}},
+                                    [this](RandomWalk w) { setRandomWalk(w); }, [this] { return getRandomWalk(); });
+        table.add<double>("revolution_probability", "0.:0.01:1.", [this](double v) { setRevolutionProbability(v); },
+                       [this] { return static_cast<double>(getRevolutionProbability()); });
+        table.add<double>("revolution_scale", "0.01:0.01:10.", [this](double v) { setRevolutionScale(v); },
+                       [this] { return static_cast<double>(getRevolutionScale()); });
+        table.add<double>("revolution_fraction", "0.05:0.05:1.", [this](double v) { setRevolutionFraction(v); },
+                       [this] { return static_cast<double>(getRevolutionFraction()); });
+        table.add<double>("colony_cost_weight", "0.:0.05:1.", [this](double v) { setColonyCostWeight(v); },
+                       [this] { return static_cast<double>(getColonyCostWeight()); });
+        table.add<double>("power_exponent", "0.1:0.1:100.", [this](double v) { setPowerExponent(v); },
+                       [this] { return static_cast<double>(getPowerExponent()); });
     }
 }  // namespace twinmcs

@@ -3,6 +3,8 @@
 
 #include "OptimizerSupport.h"
 
+#include <twinmcs/optimizers/OptimizerParameters.h>
+
 #include <ompl/util/Exception.h>
 
 #include <algorithm>
@@ -258,5 +260,47 @@ namespace twinmcs
 
         pop.report(result);
         return result;
+    }
+
+    void ModifiedCuckooSearch::setMaxRedraws(std::size_t redraws)
+    {
+        if (redraws > 1000)
+            throw ompl::Exception(kName, "max_redraws must be at most 1000, got " + std::to_string(redraws));
+        maxRedraws_ = redraws;
+    }
+
+    void ModifiedCuckooSearch::declareParameters(OptimizerParameters &table)
+    {
+        table.add<unsigned int>("nests", "3:1:1000", [this](unsigned int v) { setNestCount(v); },
+                       [this] { return static_cast<unsigned int>(getNestCount()); });
+        table.add<unsigned int>("max_iterations", "1:1:10000", [this](unsigned int v) { setMaxIterations(v); },
+                       [this] { return static_cast<unsigned int>(getMaxIterations()); });
+        table.add<double>("switching_probability", "0.01:0.01:1.", [this](double v) { setInitialSwitchingProbability(v); },
+                       [this] { return static_cast<double>(getInitialSwitchingProbability()); });
+        table.add<double>("switching_clamp", "0.01:0.01:1.", [this](double v) { setSwitchingClamp(v); },
+                       [this] { return static_cast<double>(getSwitchingClamp()); });
+        table.add<double>("alpha", "0.01:0.01:1.", [this](double v) { setInitialStepFraction(v); },
+                       [this] { return static_cast<double>(getInitialStepFraction()); });
+        table.add<double>("beta", "0.1:0.1:1.9", [this](double v) { setLevyExponent(v); },
+                       [this] { return static_cast<double>(getLevyExponent()); });
+        table.add<double>("elr_coefficient", "0.1:0.1:100.", [this](double v) { setEggLayingCoefficient(v); },
+                       [this] { return static_cast<double>(getEggLayingCoefficient()); });
+        table.add<unsigned int>("min_eggs", "1:1:100", [this](unsigned int v) { setEggRange(v, getMaxEggs()); },
+                       [this] { return static_cast<unsigned int>(getMinEggs()); });
+        table.add<unsigned int>("max_eggs", "1:1:100", [this](unsigned int v) { setEggRange(getMinEggs(), v); },
+                       [this] { return static_cast<unsigned int>(getMaxEggs()); });
+        table.add<unsigned int>("max_redraws", "0:1:1000", [this](unsigned int v) { setMaxRedraws(v); },
+                       [this] { return static_cast<unsigned int>(getMaxRedraws()); });
+        table.addChoice<AlphaUpdate>("alpha_update",
+                                     {{"increasing", AlphaUpdate::Increasing}, {"decreasing", AlphaUpdate::Decreasing}},
+                                     [this](AlphaUpdate u) { setAlphaUpdate(u); }, [this] { return getAlphaUpdate(); });
+        table.addChoice<SwitchingUpdate>("switching_update",
+                                         {{"paper", SwitchingUpdate::Paper}, {"fixed", SwitchingUpdate::Fixed}},
+                                         [this](SwitchingUpdate u) { setSwitchingUpdate(u); },
+                                         [this] { return getSwitchingUpdate(); });
+        table.addChoice<LocalWalkScale>("local_walk_scale",
+                                        {{"relative", LocalWalkScale::Relative}, {"literal", LocalWalkScale::Literal}},
+                                        [this](LocalWalkScale s) { setLocalWalkScale(s); },
+                                        [this] { return getLocalWalkScale(); });
     }
 }  // namespace twinmcs

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include <twinmcs/planners/ShortestDistancePlanner.h>
+#include <twinmcs/planners/PairEncoding.h>
 #include <twinmcs/validity/PairValidityChecker.h>
 
 #include <ompl/util/Exception.h>
@@ -99,10 +100,10 @@ namespace twinmcs
     {
         // The guided goal term (goal_term = guide) replaces the detour model and the heading term: the
         // cost-to-go already knows the obstacles and the stick's heading.
-        const double guided = guideCost(k, pose);
+        const double guided = pairs()->guideCost(k, pose);
         if (std::isfinite(guided))
             return guided;
-        const PairPose &goal = goalPose(k);
+        const PairPose &goal = pairs()->goalPose(k);
         return detour_->remainingDistance(pose.center, goal.center) +
                headingWeight_ * reach_ * headingError(pose.heading, goal.heading);
     }
@@ -110,20 +111,20 @@ namespace twinmcs
     bool ShortestDistancePlanner::pairClear(std::size_t k, const PairPose &pose, const PairStateView::Poses &others,
                                             double t) const
     {
-        const CollisionWorld &world = pairChecker()->world();
-        const double margin = pairChecker()->safetyMargin();
+        const CollisionWorld &world = pairs()->checker().world();
+        const double margin = pairs()->checker().safetyMargin();
         if (world.clearance(pose, t, 2.0 * margin) <= margin)
             return false;
         // Among moving obstacles, a pose nearer to a moving obstacle than it can travel in one step is a trap:
         // the pair might not even be able to wait there (SDA's own model has no time; this is our reading).
         if (world.hasMovingObstacles())
         {
-            const double reach = world.maxObstacleSpeed() * getStepSize() / maxSpeed() + margin;
+            const double reach = world.maxObstacleSpeed() * getStepSize() / pairs()->maxSpeed() + margin;
             const double any = world.obstacleClearance(pose, t, 2.0 * reach);
             if (any <= reach && any < world.staticObstacleClearance(pose, 2.0 * reach))
                 return false;
         }
-        for (std::size_t m = 0; m < pairView()->pairCount(); ++m)
+        for (std::size_t m = 0; m < pairs()->view().pairCount(); ++m)
             if (m != k && world.pairClearance(pose, others[m], 2.0 * margin) <= margin)
                 return false;
         return true;
@@ -135,7 +136,7 @@ namespace twinmcs
     {
         std::vector<Candidate> &ranked = ranked_[k];
         ranked.clear();
-        const Vec2 toGoal = goalPose(k).center - from.center;
+        const Vec2 toGoal = pairs()->goalPose(k).center - from.center;
         const double straight = toGoal.squaredNorm() > 0.0 ? std::atan2(toGoal.y(), toGoal.x()) : from.heading;
         const double half = 0.5 * from.separation;
         const int rotations = static_cast<int>(rotationCount_);
@@ -150,15 +151,15 @@ namespace twinmcs
                 const double heading = from.heading + r * rotationStep_;
                 const Vec2 axis(std::cos(heading), std::sin(heading));
                 PairPose pose;
-                if (!proposePairMove(from, center - half * axis, center + half * axis, pose))
+                if (!pairs()->proposeMove(from, center - half * axis, center + half * axis, pose))
                     continue;
                 // Pair k's own clearance one step later: from the obstacles then, the bounds, and the other pairs
                 // (the earlier ones at their chosen poses, the later ones where they are).
                 poses[k] = pose;
-                pairView()->write(poses, scratch);
-                timeStep(current, scratch);
+                pairs()->view().write(poses, scratch);
+                pairs()->timeStep(current, scratch);
                 ++checked;
-                if (pairClear(k, pose, poses, pairView()->time(scratch)))
+                if (pairClear(k, pose, poses, pairs()->view().time(scratch)))
                     ranked.push_back({score(k, pose), index, pose});
             }
         }
@@ -172,20 +173,20 @@ namespace twinmcs
     bool ShortestDistancePlanner::jointMove(const ompl::base::State *current, const PairStateView::Poses &chosen,
                                             ompl::base::State *next) const
     {
-        const PairStateView &view = *pairView();
+        const PairStateView &view = pairs()->view();
         view.write(chosen, next);
         view.setTime(next, view.time(current));
         if (!(si_->distance(current, next) > 0.0))
             return false;
-        timeStep(current, next);
+        pairs()->timeStep(current, next);
         return si_->isValid(next) && si_->checkMotion(current, next);
     }
 
     bool ShortestDistancePlanner::takeStep(const ompl::base::State *current, StepProblem & /*problem*/,
                                            ompl::base::State *next, const ompl::base::PlannerTerminationCondition &ptc)
     {
-        const PairStateView &view = *pairView();
-        const CollisionWorld &world = pairChecker()->world();
+        const PairStateView &view = pairs()->view();
+        const CollisionWorld &world = pairs()->checker().world();
         const std::size_t n = view.pairCount();
         if (scratch_ == nullptr)
             scratch_ = si_->allocState();
@@ -194,7 +195,7 @@ namespace twinmcs
             // Among moving obstacles the rectangles are rebuilt where the obstacles will be after this step.
             reach_ = world.pairGeometry().reach(view.maxSeparation());
             si_->copyState(scratch_, current);
-            timeStep(current, scratch_);
+            pairs()->timeStep(current, scratch_);
             detour_.emplace(world, reach_ + rectangleMargin_, view.time(scratch_));
             detourWorld_ = &world;
             ranked_.resize(n);
@@ -209,9 +210,9 @@ namespace twinmcs
         for (std::size_t k = 0; k < n && !ptc; ++k)
         {
             ranked_[k].clear();
-            if (pairArrived(k))
+            if (pairs()->arrived(k))
             {
-                chosen[k] = goalPose(k);
+                chosen[k] = pairs()->goalPose(k);
                 continue;
             }
             rankCandidates(k, current, from[k], chosen, scratch_, ptc);

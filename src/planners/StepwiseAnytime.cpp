@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // StepwisePlanner: reporting solutions and the anytime improvement of the exact path (PathImprover;
 // docs/algorithms.md, "Anytime improvement").
+#include <twinmcs/planners/PairEncoding.h>
 #include <twinmcs/planners/PathImprover.h>
 #include <twinmcs/planners/StepwisePlanner.h>
 
@@ -48,10 +49,10 @@ namespace twinmcs
                                       const ompl::base::PlannerTerminationCondition &ptc)
     {
         // Among moving obstacles a shortcut would change the timing every motion was certified at.
-        if (view_ && view_->timed())
+        if (pairs_ != nullptr && pairs_->view().timed())
             return;
         ompl::geometric::PathGeometric best(path);
-        PathImprover improver(si_, objectiveOf(pdef_, si_), stepSize_);
+        PathImprover improver(si_, objectiveOf(pdef_, si_), settings_.stepSize);
         improver.setPartial(anytimePartial_);
         improvements_ = improver.improve(best, ptc, anytimePatience_, rng_,
                                          [this](const ompl::geometric::PathGeometric &better, ompl::base::Cost cost) {

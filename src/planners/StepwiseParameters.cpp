@@ -5,10 +5,12 @@
 #include <twinmcs/planners/StepRecovery.h>
 
 #include <ompl/util/Exception.h>
+#include <ompl/util/String.h>
 
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 #include <thread>
 
 namespace twinmcs
@@ -126,7 +128,7 @@ namespace twinmcs
     {
         if (!std::isfinite(step) || step <= 0.0)
             throw ompl::Exception(getName(), "step_size must be finite and > 0, got " + std::to_string(step));
-        stepSize_ = step;
+        settings_.stepSize = step;
     }
 
     void StepwisePlanner::setMaxStalls(unsigned int stalls)
@@ -147,22 +149,22 @@ namespace twinmcs
     {
         if (habitat != "guide" && habitat != "goal" && habitat != "current")
             throw ompl::Exception(getName(), "habitat must be guide, goal or current, got '" + habitat + "'");
-        guideHabitat_ = habitat == "guide";
-        goalHabitat_ = habitat != "current";
+        settings_.guideHabitat = habitat == "guide";
+        settings_.goalHabitat = habitat != "current";
     }
 
     void StepwisePlanner::setGoalTerm(const std::string &term)
     {
         if (term != "guide" && term != "straight")
             throw ompl::Exception(getName(), "goal_term must be guide or straight, got '" + term + "'");
-        guidedGoal_ = term == "guide";
+        settings_.guidedGoal = term == "guide";
     }
 
     void StepwisePlanner::setRecovery(const std::string &recovery)
     {
         if (recovery != "guide" && recovery != "none")
             throw ompl::Exception(getName(), "recovery must be guide or none, got '" + recovery + "'");
-        recover_ = recovery == "guide";
+        settings_.recover = recovery == "guide";
     }
 
     void StepwisePlanner::setStuckSteps(unsigned int steps)
@@ -209,29 +211,50 @@ namespace twinmcs
         specs_.multithreaded = threads > 1;
     }
 
+    namespace
+    {
+        /** A parameter that distinguishes the two readings, with its value in each (as its getter formats it). */
+        struct ReadingValue
+        {
+            const char *parameter;
+            std::string paper;
+            std::string guided;
+        };
+
+        /** The one table of the two readings: setReading() sets it, getReading() compares with it. */
+        const std::vector<ReadingValue> &readingTable()
+        {
+            static const std::vector<ReadingValue> table{
+                {"goal_term", "straight", "guide"},
+                {"habitat", "goal", "guide"},
+                {"recovery", "none", "guide"},
+                {"anytime", "0", "1"},
+                {"step_patience", "0", std::to_string(StepwisePlanner::kDefaultStepPatience)},
+                {"skip_unchanged", "0", "1"},
+                {"evaluations_per_step", "0", std::to_string(StepwisePlanner::kDefaultEvaluationsPerStep)},
+                {"smooth_weight", ompl::toString(0.0), ompl::toString(StepwisePlanner::kDefaultSmoothWeight)},
+            };
+            return table;
+        }
+    }  // namespace
+
     void StepwisePlanner::setReading(const std::string &reading)
     {
         if (reading != "paper" && reading != "guided")
             throw ompl::Exception(getName(), "reading must be paper or guided, got '" + reading + "'");
-        const bool paper = reading == "paper";
-        setGoalTerm(paper ? "straight" : "guide");
-        setHabitat(paper ? "goal" : "guide");
-        setRecovery(paper ? "none" : "guide");
-        setAnytime(!paper);
-        stepPatience_ = paper ? 0 : kDefaultStepPatience;
-        skipUnchanged_ = !paper;
-        evaluationsPerStep_ = paper ? 0 : kDefaultEvaluationsPerStep;
-        fitness_.setSmoothWeight(paper ? 0.0 : kDefaultSmoothWeight);
+        for (const ReadingValue &row : readingTable())
+            params().setParam(row.parameter, reading == "paper" ? row.paper : row.guided);
     }
 
     std::string StepwisePlanner::getReading() const
     {
-        const bool paper = !guidedGoal_ && goalHabitat_ && !guideHabitat_ && !recover_ && !anytime_ &&
-                           stepPatience_ == 0 && !skipUnchanged_ && evaluationsPerStep_ == 0 &&
-                           fitness_.getSmoothWeight() == 0.0;
-        const bool guided = guidedGoal_ && guideHabitat_ && recover_ && anytime_ && stepPatience_ == kDefaultStepPatience &&
-                            skipUnchanged_ && evaluationsPerStep_ == kDefaultEvaluationsPerStep &&
-                            fitness_.getSmoothWeight() == kDefaultSmoothWeight;
+        bool paper = true, guided = true;
+        for (const ReadingValue &row : readingTable())
+        {
+            const std::string value = params().getParams().at(row.parameter)->getValue();
+            paper = paper && value == row.paper;
+            guided = guided && value == row.guided;
+        }
         return paper ? "paper" : guided ? "guided" : "custom";
     }
 

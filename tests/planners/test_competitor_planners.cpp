@@ -192,14 +192,6 @@ BOOST_AUTO_TEST_CASE(out_of_range_parameters_throw_naming_parameter_and_value)
         BOOST_CHECK_EXCEPTION(planner.params().setParam(param, value), ompl::Exception,
                               [&](const ompl::Exception &e) { return mentions(e, param, value); });
     };
-    BOOST_CHECK_EXCEPTION(icfa.setPopulation(1), ompl::Exception,
-                          [](const ompl::Exception &e) { return mentions(e, "population", "1"); });
-    BOOST_CHECK_EXCEPTION(icfa.setImperialists(0), ompl::Exception,
-                          [](const ompl::Exception &e) { return mentions(e, "imperialists", "0"); });
-    BOOST_CHECK_EXCEPTION(icfa.setBetaMin(1.5), ompl::Exception,
-                          [](const ompl::Exception &e) { return mentions(e, "beta_min", "1.5"); });
-    BOOST_CHECK_EXCEPTION(icfa.setRandomWalk("sideways"), ompl::Exception,
-                          [](const ompl::Exception &e) { return mentions(e, "random_walk", "sideways"); });
     refused(icfa, "population", "1");
     refused(icfa, "imperialists", "0");
     refused(icfa, "max_iterations", "0");
@@ -214,7 +206,9 @@ BOOST_AUTO_TEST_CASE(out_of_range_parameters_throw_naming_parameter_and_value)
     refused(icfa, "colony_cost_weight", "3");
     refused(icfa, "power_exponent", "0");
     BOOST_TEST(icfa.params().setParam("random_walk", "fixed"));
-    BOOST_TEST(icfa.getRandomWalk() == "fixed");
+    std::string walk;
+    BOOST_TEST(icfa.params().getParam("random_walk", walk));
+    BOOST_TEST(walk == "fixed");
     BOOST_TEST((icfa.optimizer().getRandomWalk() == ImperialistFireflySearch::RandomWalk::Fixed));
     BOOST_TEST(icfa.params().setParam("population", "30"));
     BOOST_TEST(icfa.optimizer().getCountryCount() == 30u);
@@ -224,8 +218,6 @@ BOOST_AUTO_TEST_CASE(out_of_range_parameters_throw_naming_parameter_and_value)
     BOOST_TEST(icfa.optimizer().getImperialistCount() == 5u);
 
     ArtificialBeeColonyPlanner abco(setup.spaceInformation());
-    BOOST_CHECK_EXCEPTION(abco.setFoodSources(1), ompl::Exception,
-                          [](const ompl::Exception &e) { return mentions(e, "food_sources", "1"); });
     refused(abco, "food_sources", "1");
     refused(abco, "trial_limit", "0");
     refused(abco, "max_iterations", "0");

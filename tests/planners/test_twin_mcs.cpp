@@ -209,24 +209,21 @@ BOOST_AUTO_TEST_CASE(out_of_range_parameters_throw_naming_parameter_and_value)
 {
     const ScenarioSetup setup(loadScenario("scenarios/open.yaml"));
     TwinMCS twin(setup.spaceInformation());
-    BOOST_CHECK_EXCEPTION(twin.setNestCount(2), ompl::Exception,
-                          [](const ompl::Exception &e) { return mentions(e, "nests", "2"); });
-    BOOST_CHECK_EXCEPTION(twin.setMaxIterations(0), ompl::Exception,
-                          [](const ompl::Exception &e) { return mentions(e, "max_iterations", "0"); });
-    BOOST_CHECK_EXCEPTION(twin.setSwitchingProbability(1.5), ompl::Exception,
-                          [](const ompl::Exception &e) { return mentions(e, "switching_probability", "1.5"); });
-    BOOST_CHECK_EXCEPTION(twin.setAlpha(0.0), ompl::Exception,
-                          [](const ompl::Exception &e) { return mentions(e, "alpha", "0"); });
-    BOOST_CHECK_EXCEPTION(twin.setBeta(2.5), ompl::Exception,
-                          [](const ompl::Exception &e) { return mentions(e, "beta", "2.5"); });
-    BOOST_CHECK_EXCEPTION(twin.setElrCoefficient(-1.0), ompl::Exception,
-                          [](const ompl::Exception &e) { return mentions(e, "elr_coefficient", "-1"); });
-    BOOST_CHECK_EXCEPTION(twin.setMinEggs(9), ompl::Exception,
-                          [](const ompl::Exception &e) { return mentions(e, "min_eggs", "9"); });
-    BOOST_CHECK_EXCEPTION(twin.setAlphaUpdate("sideways"), ompl::Exception,
-                          [](const ompl::Exception &e) { return mentions(e, "alpha_update", "sideways"); });
-    BOOST_CHECK_EXCEPTION(twin.setSwitchingUpdate("maybe"), ompl::Exception,
-                          [](const ompl::Exception &e) { return mentions(e, "switching_update", "maybe"); });
+    const auto refused = [](StepwisePlanner &planner, const std::string &param, const std::string &value) {
+        BOOST_CHECK_EXCEPTION(planner.params().setParam(param, value), ompl::Exception,
+                              [&](const ompl::Exception &e) { return mentions(e, param, value); });
+    };
+    refused(twin, "nests", "2");
+    refused(twin, "max_iterations", "0");
+    refused(twin, "switching_probability", "1.5");
+    refused(twin, "alpha", "0");
+    refused(twin, "beta", "2.5");
+    refused(twin, "elr_coefficient", "-1");
+    refused(twin, "min_eggs", "9");
+    refused(twin, "max_redraws", "1001");
+    refused(twin, "alpha_update", "sideways");
+    refused(twin, "switching_update", "maybe");
+    refused(twin, "local_walk_scale", "wide");
     BOOST_CHECK_EXCEPTION(twin.setStepSize(0.0), ompl::Exception,
                           [](const ompl::Exception &e) { return mentions(e, "step_size", "0"); });
     BOOST_CHECK_EXCEPTION(twin.setClearanceThreshold(-3.0), ompl::Exception,
@@ -239,19 +236,16 @@ BOOST_AUTO_TEST_CASE(out_of_range_parameters_throw_naming_parameter_and_value)
                           [](const ompl::Exception &e) { return mentions(e, "habitat", "moon"); });
 
     BOOST_TEST(twin.params().setParam("alpha_update", "decreasing"));
-    BOOST_TEST(twin.getAlphaUpdate() == "decreasing");
+    BOOST_TEST((twin.optimizer().getAlphaUpdate() == ModifiedCuckooSearch::AlphaUpdate::Decreasing));
     BOOST_TEST(twin.params().setParam("nests", "30"));
     BOOST_TEST(twin.optimizer().getNestCount() == 30u);
     BOOST_TEST(twin.params().setParam("max_eggs", "6"));
     BOOST_TEST(twin.optimizer().getMaxEggs() == 6u);
 
     CuckooSearchPlanner cs(setup.spaceInformation());
-    BOOST_CHECK_EXCEPTION(cs.setDiscoveryProbability(1.5), ompl::Exception,
-                          [](const ompl::Exception &e) { return mentions(e, "discovery_probability", "1.5"); });
-    BOOST_CHECK_EXCEPTION(cs.setNestCount(1), ompl::Exception,
-                          [](const ompl::Exception &e) { return mentions(e, "nests", "1"); });
-    BOOST_CHECK_EXCEPTION(cs.setStepScale(0.0), ompl::Exception,
-                          [](const ompl::Exception &e) { return mentions(e, "step_scale", "0"); });
+    refused(cs, "discovery_probability", "1.5");
+    refused(cs, "nests", "1");
+    refused(cs, "step_scale", "0");
     BOOST_TEST(cs.params().setParam("discovery_probability", "0.3"));
     BOOST_TEST(cs.optimizer().getDiscoveryProbability() == 0.3);
 }

@@ -54,6 +54,8 @@ namespace twinmcs
          */
         StepResult minimize(const StepProblem &problem, ompl::RNG &rng,
                             const ompl::base::PlannerTerminationCondition &ptc) const override;
+        /** The table: food_sources, trial_limit, max_iterations. */
+        void declareParameters(OptimizerParameters &table) override;
 
         /**
          * SN, the number of food sources (and of employed bees, and of onlookers).

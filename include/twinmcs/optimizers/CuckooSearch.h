@@ -50,6 +50,8 @@ namespace twinmcs
          */
         StepResult minimize(const StepProblem &problem, ompl::RNG &rng,
                             const ompl::base::PlannerTerminationCondition &ptc) const override;
+        /** The table: nests, discovery_probability, beta, step_scale, max_iterations. */
+        void declareParameters(OptimizerParameters &table) override;
 
         /**
          * The number of nests n (population size).

@@ -81,6 +81,8 @@ namespace twinmcs
          */
         StepResult minimize(const StepProblem &problem, ompl::RNG &rng,
                             const ompl::base::PlannerTerminationCondition &ptc) const override;
+        /** The table: population, imperialists, max_iterations, beta0, beta_min, gamma, randomization, random_walk, revolution_probability, revolution_scale, revolution_fraction, colony_cost_weight, power_exponent. */
+        void declareParameters(OptimizerParameters &table) override;
 
         /**
          * N, the number of countries (imperialists and colonies).

@@ -105,6 +105,8 @@ namespace twinmcs
          */
         StepResult minimize(const StepProblem &problem, ompl::RNG &rng,
                             const ompl::base::PlannerTerminationCondition &ptc) const override;
+        /** The table: nests, max_iterations, switching_probability, switching_clamp, alpha, beta, elr_coefficient, min_eggs, max_eggs, max_redraws, alpha_update, switching_update, local_walk_scale. */
+        void declareParameters(OptimizerParameters &table) override;
 
         /**
          * Eq. 11 with its clamp: min(alphaMax, alpha * exp(+-1 / n)).
@@ -206,8 +208,9 @@ namespace twinmcs
         /**
          * How many times an egg outside its ELR is drawn afresh before it is scaled onto the ELR boundary
          * (0: scale at once). Redraws cost no fitness evaluations.
+         * @throws ompl::Exception naming max_redraws and the value if > 1000.
          */
-        void setMaxRedraws(std::size_t redraws) { maxRedraws_ = redraws; }
+        void setMaxRedraws(std::size_t redraws);
         /** The redraw cap; default 10. */
         std::size_t getMaxRedraws() const { return maxRedraws_; }
 

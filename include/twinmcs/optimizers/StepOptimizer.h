@@ -11,6 +11,8 @@
 
 namespace twinmcs
 {
+    class OptimizerParameters;
+
     /**
      * One per-step search problem: minimise `fitness` over the box [lower, upper] (one entry per decision
      * variable, e.g. the next centres of a pair's two robots, px). An optimiser sees the box, the fitness and
@@ -80,6 +82,12 @@ namespace twinmcs
          */
         virtual StepResult minimize(const StepProblem &problem, ompl::RNG &rng,
                                     const ompl::base::PlannerTerminationCondition &ptc) const = 0;
+
+        /**
+         * Declares the optimiser's parameters, one row each, in the table of the planner that owns it (its
+         * ParamSet): names, range hints and the validating setters and getters. Default: none.
+         */
+        virtual void declareParameters(OptimizerParameters & /*table*/) {}
     };
 
     using StepOptimizerPtr = std::shared_ptr<StepOptimizer>;

@@ -28,18 +28,12 @@ namespace twinmcs
         explicit ArtificialBeeColonyPlanner(const ompl::base::SpaceInformationPtr &si);
         ~ArtificialBeeColonyPlanner() override = default;
 
-        /** SN. @throws ompl::Exception naming food_sources and the value if < 2. */
-        void setFoodSources(unsigned int count);
-        unsigned int getFoodSources() const;
-        /** @throws ompl::Exception naming trial_limit and the value if < 1. */
-        void setTrialLimit(unsigned int limit);
-        unsigned int getTrialLimit() const;
-        /** @throws ompl::Exception naming max_iterations and the value if < 1. */
-        void setMaxIterations(unsigned int iterations);
-        unsigned int getMaxIterations() const;
-
-        /** The artificial bee colony the planner uses. */
+        /**
+         * The artificial bee colony the planner uses, whose parameters the planner declares (its table,
+         * ArtificialBeeColony::declareParameters): by name through params(), or typed here.
+         */
         const ArtificialBeeColony &optimizer() const { return *abc_; }
+        ArtificialBeeColony &optimizer() { return *abc_; }
 
     private:
         std::shared_ptr<ArtificialBeeColony> abc_;

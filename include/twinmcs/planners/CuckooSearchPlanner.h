@@ -25,24 +25,12 @@ namespace twinmcs
         explicit CuckooSearchPlanner(const ompl::base::SpaceInformationPtr &si);
         ~CuckooSearchPlanner() override = default;
 
-        /** @throws ompl::Exception naming nests and the value if < 2. */
-        void setNestCount(unsigned int count);
-        unsigned int getNestCount() const;
-        /** p_a. @throws ompl::Exception naming discovery_probability and the value unless in (0, 1). */
-        void setDiscoveryProbability(double pa);
-        double getDiscoveryProbability() const;
-        /** @throws ompl::Exception naming beta and the value unless in (0, 2). */
-        void setBeta(double beta);
-        double getBeta() const;
-        /** @throws ompl::Exception naming step_scale and the value unless finite and > 0. */
-        void setStepScale(double scale);
-        double getStepScale() const;
-        /** @throws ompl::Exception naming max_iterations and the value if < 1. */
-        void setMaxIterations(unsigned int iterations);
-        unsigned int getMaxIterations() const;
-
-        /** The cuckoo search the planner uses. */
+        /**
+         * The cuckoo search the planner uses, whose parameters the planner declares (its table,
+         * CuckooSearch::declareParameters): by name through params(), or typed here.
+         */
         const CuckooSearch &optimizer() const { return *cs_; }
+        CuckooSearch &optimizer() { return *cs_; }
 
     private:
         std::shared_ptr<CuckooSearch> cs_;

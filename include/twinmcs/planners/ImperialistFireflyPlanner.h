@@ -5,7 +5,6 @@
 #include <twinmcs/planners/StepwisePlanner.h>
 
 #include <memory>
-#include <string>
 
 namespace twinmcs
 {
@@ -33,51 +32,12 @@ namespace twinmcs
         explicit ImperialistFireflyPlanner(const ompl::base::SpaceInformationPtr &si);
         ~ImperialistFireflyPlanner() override = default;
 
-        /** N. @throws ompl::Exception naming population and the value if < 2. */
-        void setPopulation(unsigned int count);
-        unsigned int getPopulation() const;
         /**
-         * N_imp (at most population - 1 are used).
-         * @throws ompl::Exception naming imperialists and the value if < 1.
+         * The imperialist competitive firefly search the planner uses, whose parameters the planner declares (its table,
+         * ImperialistFireflySearch::declareParameters): by name through params(), or typed here.
          */
-        void setImperialists(unsigned int count);
-        unsigned int getImperialists() const;
-        /** @throws ompl::Exception naming max_iterations and the value if < 1. */
-        void setMaxIterations(unsigned int iterations);
-        unsigned int getMaxIterations() const;
-        /** @throws ompl::Exception naming beta0 and the value unless in [0, 1]. */
-        void setBeta0(double beta0);
-        double getBeta0() const;
-        /** @throws ompl::Exception naming beta_min and the value unless in [0, 1]. */
-        void setBetaMin(double betaMin);
-        double getBetaMin() const;
-        /** @throws ompl::Exception naming gamma and the value unless finite and >= 0. */
-        void setGamma(double gamma);
-        double getGamma() const;
-        /** a_FA. @throws ompl::Exception naming randomization and the value unless finite and >= 0. */
-        void setRandomization(double scale);
-        double getRandomization() const;
-        /** "position" or "fixed". @throws ompl::Exception naming random_walk and the value otherwise. */
-        void setRandomWalk(const std::string &walk);
-        std::string getRandomWalk() const;
-        /** @throws ompl::Exception naming revolution_probability and the value unless in [0, 1]. */
-        void setRevolutionProbability(double p);
-        double getRevolutionProbability() const;
-        /** @throws ompl::Exception naming revolution_scale and the value unless finite and > 0. */
-        void setRevolutionScale(double scale);
-        double getRevolutionScale() const;
-        /** @throws ompl::Exception naming revolution_fraction and the value unless in (0, 1]. */
-        void setRevolutionFraction(double fraction);
-        double getRevolutionFraction() const;
-        /** xi. @throws ompl::Exception naming colony_cost_weight and the value unless in [0, 1]. */
-        void setColonyCostWeight(double xi);
-        double getColonyCostWeight() const;
-        /** a. @throws ompl::Exception naming power_exponent and the value unless finite and > 0. */
-        void setPowerExponent(double a);
-        double getPowerExponent() const;
-
-        /** The imperialist competitive firefly search the planner uses. */
         const ImperialistFireflySearch &optimizer() const { return *icfa_; }
+        ImperialistFireflySearch &optimizer() { return *icfa_; }
 
     private:
         std::shared_ptr<ImperialistFireflySearch> icfa_;

@@ -4,6 +4,7 @@
 #include <twinmcs/model/PairPose.h>
 #include <twinmcs/planners/RectangleDetour.h>
 #include <twinmcs/planners/StepwisePlanner.h>
+#include <twinmcs/validity/PairStateView.h>
 
 #include <cstddef>
 #include <memory>
@@ -22,7 +23,7 @@ namespace twinmcs
      * Each step is a deterministic enumeration instead of a search. The pairs move in priority order (pair 0
      * first); for pair k every combination of `headings` directions of the stick centre's motion (evenly
      * spaced, the first one straight at the goal) and 2 `rotations` + 1 stick rotations (0, +-1, ..., +-rotations
-     * times rotation_step) is proposed as a full step (proposePairMove). Candidates whose state is invalid
+     * times rotation_step) is proposed as a full step (PairEncoding::proposeMove). Candidates whose state is invalid
      * (pair k not clear one step later of the obstacles, the bounds, the pairs before k at their chosen poses
      * and the later ones where they are) are dropped; the rest are ranked by
      *
@@ -31,7 +32,7 @@ namespace twinmcs
      *     shorter side of the first blocker) + heading_weight * reach * |heading - goal heading|
      *
      * (ties go to the earlier candidate); with the framework's goal_term = guide (the default) they are ranked
-     * by the pair's cost-to-go instead (StepwisePlanner::guideCost), which knows the real obstacles and the
+     * by the pair's cost-to-go instead (PairEncoding::guideCost), which knows the real obstacles and the
      * stick's heading; goal_term = straight is the reading above. Every pair's best move is tried jointly first; if that joint motion
      * is refused, the pairs from the lowest priority up try their next-best moves, a pair that finds none
      * waiting, until a joint motion is accepted or every pair waits. Among moving

@@ -3,8 +3,8 @@
 
 #include <twinmcs/guide/PairGuide.h>
 #include <twinmcs/optimizers/StepOptimizer.h>
+#include <twinmcs/planners/StepEncoding.h>
 #include <twinmcs/planners/StepFitness.h>
-#include <twinmcs/validity/PairStateView.h>
 
 #include <ompl/base/Planner.h>
 #include <ompl/base/SpaceInformation.h>
@@ -23,7 +23,7 @@
 
 namespace twinmcs
 {
-    class PairValidityChecker;
+    class PairEncoding;
     class StepRecovery;
 
     /**
@@ -34,19 +34,13 @@ namespace twinmcs
      * MCS, ...) chooses the next state inside the step window by minimising StepFitness; the motion
      * validator (si->checkMotion, certified on robot pairs) checks the move, and the pair(s) move.
      *
-     * Two ways to read a problem:
-     * - Robot pairs (a StickPairStateSpace or MultiPairStateSpace whose checker is a PairValidityChecker,
-     *   with a goal that can be sampled, e.g. a GoalState): the decision is the next centres of both robots
-     *   of every pair (4 numbers a pair, all pairs jointly), in the box of +-step_size px per coordinate
-     *   around the current centres. A decision becomes a state by setting the stick through the two
-     *   proposed centres, its separation projected into [length - tol, length + tol] (project_separation;
-     *   off: a proposal outside the tolerance is rejected), and scaling the motion so that the robot that
-     *   moves most moves exactly step_size (full_step, the paper's "move with the same velocity"; off: at
-     *   most step_size). A pair whose goal is within one step is sent straight to it.
-     * - Any other space whose states have real coordinates (copyToReals/copyFromReals): the decision is the
-     *   coordinates within +-step_size each, scaled so that the state-space distance moved is step_size
-     *   (full_step) or at most step_size, then enforceBounds; the goal term uses the goal's distanceGoal
-     *   and the obstacle term the checker's clearance when it provides one.
+     * solve() is Algorithm 2 of the paper, a step at a time: the encoding (StepEncoding) sets the step's box
+     * and initial habitat C around the current state, the optimiser searches it for the best next C' by the
+     * fitness F (Eq. 12-14 with a goal term), a C' that decodes to a valid state along a certified motion is the
+     * next state, and none is a wait. Two encodings: PairEncoding for robot pairs (a StickPairStateSpace or
+     * MultiPairStateSpace whose checker is a PairValidityChecker, with a goal that can be sampled, e.g. a
+     * GoalState; the next centres of both robots of every pair), RealVectorEncoding for any other space whose
+     * states have real coordinates (copyToReals/copyFromReals).
      *
      * Several pairs move every step: by default jointly (one search over all their centres, one certified
      * check of the joint motion, which covers pair-pair clearance); stepping = prioritised searches the
@@ -110,7 +104,7 @@ namespace twinmcs
          */
         void setStepSize(double step);
         /** s_max; default 20 px. */
-        double getStepSize() const { return stepSize_; }
+        double getStepSize() const { return settings_.stepSize; }
 
         /** Consecutive waits before giving up. @throws ompl::Exception naming max_stalls unless >= 1. */
         void setMaxStalls(unsigned int stalls);
@@ -123,12 +117,12 @@ namespace twinmcs
         unsigned int getMaxSteps() const { return maxSteps_; }
 
         /** True (default): project the proposed separation onto the stick tolerance; false: reject it. */
-        void setProjectSeparation(bool project) { projectSeparation_ = project; }
-        bool getProjectSeparation() const { return projectSeparation_; }
+        void setProjectSeparation(bool project) { settings_.projectSeparation = project; }
+        bool getProjectSeparation() const { return settings_.projectSeparation; }
 
         /** True (default): every step moves the fastest robot exactly step_size; false: at most step_size. */
-        void setFullStep(bool full) { fullStep_ = full; }
-        bool getFullStep() const { return fullStep_; }
+        void setFullStep(bool full) { settings_.fullStep = full; }
+        bool getFullStep() const { return settings_.fullStep; }
 
         /**
          * The initial habitat of each step's search (Algorithm 2's input C, which the paper leaves open):
@@ -138,7 +132,10 @@ namespace twinmcs
          * @throws ompl::Exception naming habitat and the value for anything else.
          */
         void setHabitat(const std::string &habitat);
-        std::string getHabitat() const { return guideHabitat_ ? "guide" : goalHabitat_ ? "goal" : "current"; }
+        std::string getHabitat() const
+        {
+            return settings_.guideHabitat ? "guide" : settings_.goalHabitat ? "goal" : "current";
+        }
 
         /**
          * Several pairs: "joint" (default): one search over all pairs' centres (4 numbers a pair), one certified
@@ -199,7 +196,7 @@ namespace twinmcs
          * @throws ompl::Exception naming goal_term and the value for anything else.
          */
         void setGoalTerm(const std::string &term);
-        std::string getGoalTerm() const { return guidedGoal_ ? "guide" : "straight"; }
+        std::string getGoalTerm() const { return settings_.guidedGoal ? "guide" : "straight"; }
 
         /**
          * What a stuck search does: "guide" (default): after stuck_steps steps without a new least sum of
@@ -211,7 +208,7 @@ namespace twinmcs
          * max_stalls waits in a row. @throws ompl::Exception naming recovery and the value otherwise.
          */
         void setRecovery(const std::string &recovery);
-        std::string getRecovery() const { return recover_ ? "guide" : "none"; }
+        std::string getRecovery() const { return settings_.recover ? "guide" : "none"; }
 
         /** Steps without progress that make a search stuck. @throws ompl::Exception naming stuck_steps unless >= 1. */
         void setStuckSteps(unsigned int steps);
@@ -355,56 +352,42 @@ namespace twinmcs
         /** True if the planner only works on robot pairs (solve() aborts on other problems). Default false. */
         virtual bool requiresPairs() const { return false; }
 
-        /** The pair view of the problem being solved (null on a generic space). */
-        const PairStateView *pairView() const { return view_.get(); }
-        /** The pair validity checker of the problem being solved (null on a generic space). */
-        const PairValidityChecker *pairChecker() const { return pairChecker_; }
-        /** Pair k's goal pose (pair mode). */
-        const PairPose &goalPose(std::size_t k) const { return goalPoses_[k]; }
-        /** True if both robots of pair k are within one step of their goals at this step (pair mode). */
-        bool pairArrived(std::size_t k) const { return arrived_[k]; }
         /**
-         * Pair k's next pose when the centres of its robots are proposed at ci and cj (px): the stick through
-         * them with its separation projected onto the tolerance (or refused, project_separation = false), and
-         * the motion scaled so that the robot that moves most moves step_size (full_step) or at most that.
-         * @return false if the proposal is refused (a separation off the tolerance, or no motion at full_step).
+         * The robot-pair encoding of the problem being solved (null on a generic space): its view, checker, goal
+         * poses, which pairs go straight to their goals this step, the pair moves, the time a step takes and the
+         * guided goal distance.
          */
-        bool proposePairMove(const PairPose &from, const Vec2 &ci, const Vec2 &cj, PairPose &to) const;
-        /**
-         * Among moving obstacles (a SpaceTimePairStateSpace), sets the time of `to` to that of `from` plus one
-         * step: step_size / max_speed, or longer if a robot centre would otherwise exceed max_speed on the
-         * motion from `from`. Does nothing on a space without time.
-         */
-        void timeStep(const ompl::base::State *from, ompl::base::State *to) const;
-        /**
-         * Among moving obstacles, `next` = the pairs where they are at `current`, one step later; true if that
-         * wait is valid (checked like a motion). False on a space without time.
-         */
-        bool waitInPlace(const ompl::base::State *current, ompl::base::State *next) const;
-        /** The robot centres' speed limit on a space-time space (px/s); 0 without time. */
-        double maxSpeed() const { return maxSpeed_; }
-        /**
-         * Pair k's guided goal distance at `pose` (PairGuide::costToGo, px) when the goal term is the guide and
-         * pair k has a guide reaching `pose`; infinity otherwise (the caller then uses its straight term).
-         */
-        double guideCost(std::size_t k, const PairPose &pose) const;
+        const PairEncoding *pairs() const { return pairs_; }
         /** Adds `count` to the fitness-evaluation statistics (a derived rule's candidate evaluations). */
         void countEvaluations(unsigned long count) { evaluations_ += count; }
 
     private:
-        /** Reads the problem (pair or generic mode, goal state). */
-        bool prepare(const ompl::base::State *start);
-        /** Decodes a decision into `out`; false if the decision is infeasible before any check. */
-        bool decode(const std::vector<double> &x, const ompl::base::State *current, ompl::base::State *out) const;
         /**
-         * The fitness of decision x from `current` (decoded into scratch); `decoded` tells whether scratch holds it
-         * (false when the decision does not decode: then scratch is stale).
+         * Reads the problem from `start`: a goal state if the goal can give one, and the encoding (robot pairs or
+         * real coordinates). @return false if there is no encoding (no real coordinates to optimise).
          */
-        double evaluate(const std::vector<double> &x, const ompl::base::State *current, ompl::base::State *scratch,
-                        bool checkMotion, bool &decoded) const;
-        /** True if pair k's straight motion to its goal from `current` (the others at `poses`) is valid. */
-        bool straightToGoal(const ompl::base::State *current, const PairStateView::Poses &poses, std::size_t k);
-        /** Fills the box and initial decision of a step (and which pairs go straight to their goals). */
+        bool prepare(const ompl::base::State *start);
+        /** The loop state of one solve() (StepwisePlanner.cpp). */
+        struct Run;
+        /**
+         * The fitness of decision x from the run's current state (the encoding's), decoded into its scratch
+         * state; a sample of the candidates is kept for getPlannerData().
+         */
+        double evaluate(Run &run, const std::vector<double> &x);
+        /** The step from the run's current state into `next`: a search, or a step along the guides. */
+        bool stepOnce(Run &run, StepProblem &problem, ompl::base::State *next,
+                      const ompl::base::PlannerTerminationCondition &ptc);
+        /**
+         * After a stuck search (recovery = guide): pairs make way for one another, or follow their guides for a
+         * stretch, or a bridge joins the goal. @return false when the run must end.
+         */
+        bool recoverIfStuck(Run &run, bool stuck, bool guideFailed, const ompl::base::PlannerTerminationCondition &ptc);
+        /** Notes the path's last state: the goal reached, or the nearest to it yet. */
+        void noteLast(Run &run);
+        /**
+         * Fills the box and initial decision (the habitat) of a step from `current` (the encoding), and the
+         * search's budget, patience and unchanged-egg rule.
+         */
         void makeBox(const ompl::base::State *current, StepProblem &problem);
         /**
          * One search of `problem` decoded into `next`; when the chosen state is valid but the motion to it is
@@ -417,22 +400,10 @@ namespace twinmcs
         bool prioritisedStep(const ompl::base::State *current, StepProblem &problem, ompl::base::State *next,
                              const ompl::base::PlannerTerminationCondition &ptc);
         /**
-         * Obtains each pair's guide (GuideCache) when the goal term, the habitat or the recovery needs one.
+         * Obtains each pair's guide (PairEncoding::buildGuides) and sets up the recovery.
          * @return false if `ptc` stopped a build (then there are no guides).
          */
         bool prepareGuides(const ompl::base::PlannerTerminationCondition &ptc);
-        /** The measure of progress that stuck detection watches: the sum of the pairs' goal distances. */
-        double progress(const ompl::base::State *state) const;
-        /** True if every pair not yet within a step of its goal has a guide that reaches it from `state`. */
-        bool guidedEverywhere(const ompl::base::State *state) const;
-        /**
-         * Pair k's carrot for this step (goal_term = guide): the farthest pose along its guide's path that a
-         * straight certified motion from `current` reaches (the other pairs where they are); its goal term is
-         * then the travel to the carrot plus the carrot's cost-to-go, which is straight where the world is open.
-         */
-        void chooseCarrot(std::size_t k, const ompl::base::State *current, const PairStateView::Poses &poses);
-        /** Pair k's pose one step along its guide from `from` into `out`; false if it has no guide there. */
-        bool guideHabitat(std::size_t k, const PairPose &from, PairPose &out) const;
         /**
          * Pairs make way for one another from `current` (StepRecovery::yield, yield_cells > 0, several pairs); on
          * success the states are appended to the path.
@@ -449,8 +420,6 @@ namespace twinmcs
         void improvePath(const ompl::geometric::PathGeometric &path, const ompl::base::PlannerTerminationCondition &ptc);
         /** An RRT-Connect bridge from `current` to the goal; on success its states are appended to the path. */
         bool bridgeToGoal(const ompl::base::State *current, const ompl::base::PlannerTerminationCondition &ptc);
-        /** True if every robot (pair mode) or the state (generic) is within one step of the goal state. */
-        bool goalWithinStep(const ompl::base::State *current) const;
         void freeMemory();
         /** Zeroes the statistics of a solve() (steps, evaluations, waits, recoveries, bridges, yields, improvements). */
         void resetCounts();
@@ -463,15 +432,10 @@ namespace twinmcs
         ompl::RNG rng_;
         /** The generator's seed at construction: clear() restores it, so that solve(), clear(), solve() repeats. */
         std::uint_fast32_t seed_{rng_.getLocalSeed()};
-        double stepSize_{20.0};
+        StepSettings settings_{};
         unsigned int maxStalls_{10};
         unsigned int maxSteps_{1000};
-        bool projectSeparation_{true};
-        bool fullStep_{true};
-        bool goalHabitat_{true};
-        bool guideHabitat_{true};
-        bool guidedGoal_{true};
-        bool recover_{true};
+        bool prioritised_{false};
         unsigned int stuckSteps_{8};
         unsigned int recoverySteps_{10};
         unsigned int bridgeIterations_{100000};
@@ -486,46 +450,18 @@ namespace twinmcs
         unsigned int stepPatience_{kDefaultStepPatience};
         bool skipUnchanged_{true};
 
-        // Problem reading (set in prepare()).
-        const PairValidityChecker *pairChecker_{nullptr};
-        std::unique_ptr<PairStateView> view_;
-        double length_{0.0};
-        double tolerance_{0.0};
-        /** The robot centres' speed limit on a space-time space (px/s); 0 without time. */
-        double maxSpeed_{0.0};
+        // The problem being solved (set in prepare()): the goal state (owned; null if the goal cannot give one),
+        // the encoding, its robot-pair view (null on a generic space) and what recovers a stuck search.
         ompl::base::State *goalState_{nullptr};
-        PairStateView::Poses goalPoses_{};
-        std::array<bool, PairStateView::kMaxPairs> arrived_{};
-        std::array<bool, PairStateView::kMaxPairs> fixed_{};
-        PairStateView::Poses fixedPoses_{};
-        /** Each pair's centre move of the path's last step (zero before the first), px. */
-        std::array<Vec2, PairStateView::kMaxPairs> previousMove_{};
-        bool prioritised_{false};
-        unsigned int dimension_{0};
-        bool clearanceAvailable_{false};
-        std::vector<double> currentReals_;
-        double currentGoalDistance_{0.0};
-        bool nearGoal_{false};
-        mutable std::vector<double> scratchReals_;
+        std::unique_ptr<StepEncoding> encoding_;
+        PairEncoding *pairs_{nullptr};
+        std::unique_ptr<StepRecovery> recovery_;
         /** True while a step's search checks the motion to every candidate (after a refused motion). */
         bool strictMotion_{false};
-
-        // The guides of the problem being solved (shared through GuideCache) and what recovers a stuck search.
-        std::vector<std::shared_ptr<const PairGuide>> guides_;
-        std::array<double, PairStateView::kMaxPairs> fromCost_{};
-        std::unique_ptr<StepRecovery> recovery_;
-        mutable std::vector<PairPose> chain_;
         /** Bridges a run may try where the guides reach every pair. */
         static constexpr unsigned int kBridgeAttempts = 3;
         /** Yields a run may make, per pair. */
         static constexpr unsigned int kYieldsPerPair = 2;
-        /** Lattice poses of the guide's path that a carrot is looked for along. */
-        static constexpr std::size_t kCarrotHorizon = 256;
-        std::vector<PairPose> carrotChain_;
-        std::array<PairPose, PairStateView::kMaxPairs> carrot_{};
-        std::array<double, PairStateView::kMaxPairs> carrotCost_{};
-        std::array<bool, PairStateView::kMaxPairs> hasCarrot_{};
-        ompl::base::State *probe_{nullptr};
 
         // The path and the sampled candidates (owned), and the anytime improvement's best path (owned; empty
         // when there is none).

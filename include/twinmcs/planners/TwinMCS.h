@@ -5,7 +5,6 @@
 #include <twinmcs/planners/StepwisePlanner.h>
 
 #include <memory>
-#include <string>
 
 namespace twinmcs
 {
@@ -36,48 +35,12 @@ namespace twinmcs
         explicit TwinMCS(const ompl::base::SpaceInformationPtr &si);
         ~TwinMCS() override = default;
 
-        /** The number of nests n. @throws ompl::Exception naming nests and the value if < 3. */
-        void setNestCount(unsigned int count);
-        unsigned int getNestCount() const;
-        /** Max_ITER, iterations per step. @throws ompl::Exception naming max_iterations and the value if < 1. */
-        void setMaxIterations(unsigned int iterations);
-        unsigned int getMaxIterations() const;
-        /** p_s0. @throws ompl::Exception naming switching_probability and the value unless in (0, 1]. */
-        void setSwitchingProbability(double p);
-        double getSwitchingProbability() const;
-        /** The clamp of p_s. @throws ompl::Exception naming switching_clamp and the value unless in (0, 1]. */
-        void setSwitchingClamp(double clamp);
-        double getSwitchingClamp() const;
-        /** alpha0 / step_size. @throws ompl::Exception naming alpha and the value unless in (0, 1]. */
-        void setAlpha(double fraction);
-        double getAlpha() const;
-        /** The Levy exponent beta. @throws ompl::Exception naming beta and the value unless in (0, 2). */
-        void setBeta(double beta);
-        double getBeta() const;
-        /** E of Eq. 1. @throws ompl::Exception naming elr_coefficient and the value unless finite and > 0. */
-        void setElrCoefficient(double coefficient);
-        double getElrCoefficient() const;
-        /** Min_egg. @throws ompl::Exception naming min_eggs and the value unless 1 <= it <= max_eggs. */
-        void setMinEggs(unsigned int eggs);
-        unsigned int getMinEggs() const;
-        /** Max_egg. @throws ompl::Exception naming max_eggs and the value unless >= min_eggs. */
-        void setMaxEggs(unsigned int eggs);
-        unsigned int getMaxEggs() const;
-        /** Redraws of an egg outside its ELR. @throws ompl::Exception naming max_redraws if > 1000. */
-        void setMaxRedraws(unsigned int redraws);
-        unsigned int getMaxRedraws() const;
-        /** "increasing" (Eq. 11, the paper) or "decreasing". @throws ompl::Exception naming alpha_update. */
-        void setAlphaUpdate(const std::string &update);
-        std::string getAlphaUpdate() const;
-        /** "paper" (Eq. 10 updates p_s) or "fixed". @throws ompl::Exception naming switching_update. */
-        void setSwitchingUpdate(const std::string &update);
-        std::string getSwitchingUpdate() const;
-        /** "relative" (alpha / alphaMax) or "literal" (alpha). @throws ompl::Exception naming local_walk_scale. */
-        void setLocalWalkScale(const std::string &scale);
-        std::string getLocalWalkScale() const;
-
-        /** The modified cuckoo search the planner uses. */
+        /**
+         * The modified cuckoo search the planner uses, whose parameters the planner declares (its table,
+         * ModifiedCuckooSearch::declareParameters): by name through params(), or typed here.
+         */
         const ModifiedCuckooSearch &optimizer() const { return *mcs_; }
+        ModifiedCuckooSearch &optimizer() { return *mcs_; }
 
     protected:
         void configureOptimizer() override;
