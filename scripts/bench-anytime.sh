@@ -4,7 +4,8 @@
 # (scenarios/worlds/), with the defaults (guided, anytime), seeds 1..SEEDS, TIME_LIMIT_S each: per scenario and
 # planner the successes, and medians of the turns per pair, the path length per pair over the best known, and the
 # times to the first exact plan and to the final plan. The best known path of a pair is the shortest in any
-# successful run of this bench or of a second one, RRT* with BEST_S s and seeds 1..BEST_SEEDS. Needs python3.
+# successful run of this bench or of a second one, RRT* with BEST_S s and seeds 1..BEST_SEEDS (BEST_S=0: the
+# committed docs/results/anytime/best/runs.csv is kept and used again; RRT* does not change). Needs python3.
 # Reports, run tables and the summary go to docs/results/anytime/.
 #   bash scripts/bench-anytime.sh [SEEDS=20] [TIME_LIMIT_S=5] [BEST_SEEDS=3] [BEST_S=20] [JOBS=nproc]   (after scripts/build.sh)
 set -euo pipefail
@@ -20,14 +21,22 @@ work="$root/build/bench-anytime"
 out="docs/results/anytime"
 rm -rf "$work"
 mkdir -p "$work" "$out"
+if [ "$best_limit" = 0 ] && [ ! -f "$out/best/runs.csv" ]; then
+  echo "bench-anytime.sh: BEST_S=0 needs $out/best/runs.csv from an earlier run" >&2
+  exit 2
+fi
 scenarios=(scenarios/paper-static-*.yaml scenarios/worlds/*.yaml)
 started=$(date +%s)
 "$cli" bench --scenarios "${scenarios[@]}" --planners twin-mcs,sda,rrtconnect,rrtstar --seeds "$seeds" \
   --time-limit "$limit" --jobs "$jobs" --out "$work/bench"
-"$cli" bench --scenarios "${scenarios[@]}" --planners rrtstar --seeds "$best_seeds" --time-limit "$best_limit" \
-  --jobs "$jobs" --out "$work/best"
-rm -rf "$out/bench" "$out/best"
-for run in bench best; do
+runs=(bench)
+if [ "$best_limit" != 0 ]; then
+  "$cli" bench --scenarios "${scenarios[@]}" --planners rrtstar --seeds "$best_seeds" --time-limit "$best_limit" \
+    --jobs "$jobs" --out "$work/best"
+  runs+=(best)
+fi
+for run in "${runs[@]}"; do
+  rm -rf "${out:?}/$run"
   mkdir -p "$out/$run"
   cp "$work/$run/report.md" "$work/$run/runs.csv" "$out/$run/"
 done

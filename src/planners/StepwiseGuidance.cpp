@@ -18,11 +18,41 @@ namespace twinmcs
     {
         guideSeconds_ = 0.0;
         guideBytes_ = 0;
+        refinements_ = 0;
+        coarseGuides_ = false;
         recovery_ = std::make_unique<StepRecovery>(si_, settings_.stepSize);
         if (pairs_ == nullptr)
             return true;
+        // Coarse guides first, where they reach every pair from the start; else the fine ones at once. Not among
+        // moving obstacles, where no bridge can make up for a stretch planned on the coarse ones.
+        const bool coarse = guideCoarseCells_ > 0 && guideCoarseCells_ < guideOptions_.maxCells() &&
+                            guideOptions_.resolution() == 0.0 && !pairs_->view().timed();
+        if (coarse)
+        {
+            if (!buildGuides(PairGuideOptions(0.0, guideOptions_.headings(), guideCoarseCells_), ptc))
+                return false;
+            coarseGuides_ = !pairs_->guides().empty();
+            if (!coarseGuides_ || pairs_->guidedEverywhere(path_.front()))
+                return true;
+        }
+        coarseGuides_ = false;
+        return buildGuides(guideOptions_, ptc);
+    }
+
+    bool StepwisePlanner::refineGuides(const ompl::base::PlannerTerminationCondition &ptc)
+    {
+        coarseGuides_ = false;
+        ++refinements_;
+        OMPL_INFORM("%s: stuck with coarse guides; building the fine ones", getName().c_str());
+        return buildGuides(guideOptions_, ptc);
+    }
+
+    bool StepwisePlanner::buildGuides(const PairGuideOptions &lattice, const ompl::base::PlannerTerminationCondition &ptc)
+    {
         const auto started = std::chrono::steady_clock::now();
-        if (!pairs_->buildGuides(guideOptions_, guideThreads_, ptc))
+        const bool complete = pairs_->buildGuides(lattice, guideThreads_, ptc);
+        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+        if (!complete)
         {
             OMPL_INFORM("%s: stopped while building the guides", getName().c_str());
             return false;
@@ -30,14 +60,14 @@ namespace twinmcs
         const auto &guides = pairs_->guides();
         if (guides.empty())
             return true;
-        guideSeconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-        guideBytes_ = pairs_->guideBytes();
+        guideSeconds_ = guideSeconds_ + seconds;
+        guideBytes_ = guideBytes_ + pairs_->guideBytes();
         recovery_->setPairs(&pairs_->view(), guides, [this](const ompl::base::State *from, ompl::base::State *to) {
             pairs_->timeStep(from, to);
         });
         recovery_->setWorld(pairs_->checker().sharedWorld(), pairs_->checker().safetyMargin());
         OMPL_INFORM("%s: guides of %zu pairs in %.3f s (%.1f MB), lattice %.2f px x %u headings", getName().c_str(),
-                    guides.size(), guideSeconds_.load(), guideBytes_ / 1e6, guides.front()->resolution(),
+                    guides.size(), seconds, pairs_->guideBytes() / 1e6, guides.front()->resolution(),
                     guides.front()->headings());
         return true;
     }

@@ -60,6 +60,8 @@ namespace twinmcs
                                    &StepwisePlanner::getGuideHeadings, "4:4:360");
         declareParam<unsigned int>("guide_cells", this, &StepwisePlanner::setGuideCells,
                                    &StepwisePlanner::getGuideCells, "1000:1000:100000000");
+        declareParam<unsigned int>("guide_coarse_cells", this, &StepwisePlanner::setGuideCoarseCells,
+                                   &StepwisePlanner::getGuideCoarseCells, "0:1024:100000000");
         declareParam<unsigned int>("guide_threads", this, &StepwisePlanner::setGuideThreads,
                                    &StepwisePlanner::getGuideThreads, "1:1:64");
         declareParam<unsigned int>("evaluations_per_step", this, &StepwisePlanner::setEvaluationsPerStep,
@@ -103,6 +105,8 @@ namespace twinmcs
         addPlannerProgressProperty("guide time REAL", [this] { return std::to_string(guideSeconds_.load()); });
         addPlannerProgressProperty("guide memory bytes INTEGER",
                                    [this] { return std::to_string(guideBytes_.load()); });
+        addPlannerProgressProperty("guide refinements INTEGER",
+                                   [this] { return std::to_string(refinements_.load()); });
     }
 
     StepwisePlanner::~StepwisePlanner()
@@ -201,6 +205,13 @@ namespace twinmcs
         if (cells < 1000)
             throw ompl::Exception(getName(), "guide_cells must be >= 1000, got " + std::to_string(cells));
         guideOptions_ = PairGuideOptions(guideOptions_.resolution(), guideOptions_.headings(), cells);
+    }
+
+    void StepwisePlanner::setGuideCoarseCells(unsigned int cells)
+    {
+        if (cells != 0 && cells < 1000)
+            throw ompl::Exception(getName(), "guide_coarse_cells must be 0 or >= 1000, got " + std::to_string(cells));
+        guideCoarseCells_ = cells;
     }
 
     void StepwisePlanner::setGuideThreads(unsigned int threads)

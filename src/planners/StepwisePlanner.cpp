@@ -340,6 +340,15 @@ namespace twinmcs
         // the guides cannot help; a failed bridge ends the run.
         run.sinceProgress = 0;
         run.stallsInRow = 0;
+        // Stuck with coarse guides: the fine ones first; their cost-to-go is the measure of progress from here.
+        if (coarseGuides_)
+        {
+            if (!refineGuides(ptc))
+                return false;
+            run.bestProgress = encoding_->progress(path_.back());
+            run.progressAtRecovery = std::numeric_limits<double>::infinity();
+            return true;
+        }
         const bool stale = !(run.bestProgress < run.progressAtRecovery - 1e-9);
         if ((guideFailed || stale) && yieldTo(path_.back()))
         {

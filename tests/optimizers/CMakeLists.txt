@@ -8,3 +8,4 @@ twinmcs_add_test(test_optimizers_imperialist_firefly_search SOURCES test_imperia
 twinmcs_add_test(test_optimizers_artificial_bee_colony SOURCES test_artificial_bee_colony.cpp
   LIBS twinmcs_optimizers)
 twinmcs_add_test(test_optimizers_optimizer_support SOURCES test_optimizer_support.cpp LIBS twinmcs_optimizers)
+twinmcs_add_test(test_optimizers_optimizer_parameters SOURCES test_optimizer_parameters.cpp LIBS twinmcs_optimizers)

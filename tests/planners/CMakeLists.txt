@@ -2,6 +2,8 @@
 twinmcs_add_test(test_planners_stepwise_planner SOURCES test_stepwise_planner.cpp LIBS twinmcs_planners twinmcs_io)
 twinmcs_add_test(test_planners_twin_mcs SOURCES test_twin_mcs.cpp LIBS twinmcs_planners twinmcs_io Boost::filesystem)
 set_tests_properties(test_planners_twin_mcs PROPERTIES TIMEOUT 600)
+twinmcs_add_test(test_planners_pair_encoding SOURCES test_pair_encoding.cpp LIBS twinmcs_planners twinmcs_io)
+twinmcs_add_test(test_planners_real_vector_encoding SOURCES test_real_vector_encoding.cpp LIBS twinmcs_planners)
 twinmcs_add_test(test_planners_rectangle_detour SOURCES test_rectangle_detour.cpp LIBS twinmcs_planners)
 twinmcs_add_test(test_planners_shortest_distance_planner SOURCES test_shortest_distance_planner.cpp
   LIBS twinmcs_planners twinmcs_io)
@@ -24,6 +26,8 @@ twinmcs_add_test_run(test_planners_guided_twin_mcs test_planners_guided_worlds A
 set_tests_properties(test_planners_guided_worlds test_planners_guided_two_pair_worlds PROPERTIES TIMEOUT 900 COST 80
   LABELS long)
 set_tests_properties(test_planners_guided_twin_mcs PROPERTIES TIMEOUT 900 COST 80 LABELS sanitizer)
+twinmcs_add_test(test_planners_stepwise_guidance SOURCES test_stepwise_guidance.cpp LIBS twinmcs_planners twinmcs_io)
+set_tests_properties(test_planners_stepwise_guidance PROPERTIES TIMEOUT 600)
 twinmcs_add_test(test_planners_step_recovery SOURCES test_step_recovery.cpp LIBS twinmcs_planners twinmcs_io)
 set_tests_properties(test_planners_step_recovery PROPERTIES TIMEOUT 600)
 twinmcs_add_test(test_planners_path_improver SOURCES test_path_improver.cpp LIBS twinmcs_planners twinmcs_io)

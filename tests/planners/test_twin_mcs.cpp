@@ -99,8 +99,9 @@ BOOST_AUTO_TEST_CASE(open_world_arrives_straight_in_the_fewest_steps)
     BOOST_TEST(data.numVertices() > static_cast<unsigned int>(steps));
     BOOST_TEST(data.numGoalVertices() == 1u);
     const auto &progress = planner->getPlannerProgressProperties();
-    BOOST_TEST(progress.size() == 12u);
+    BOOST_TEST(progress.size() == 13u);
     BOOST_TEST(progress.count("best cost REAL") == 1u);
+    BOOST_TEST(progress.count("guide refinements INTEGER") == 1u);
     BOOST_TEST(progress.count("yields INTEGER") == 1u);
     BOOST_TEST_REQUIRE(progress.count("fitness evaluations per step REAL") == 1u);
     const double perStep = std::stod(progress.at("fitness evaluations per step REAL")());

@@ -76,6 +76,8 @@ namespace twinmcs
         static constexpr unsigned int kDefaultEvaluationsPerStep = 0;
         /** step_patience's default. */
         static constexpr unsigned int kDefaultStepPatience = 100;
+        /** guide_coarse_cells' default. */
+        static constexpr unsigned int kDefaultGuideCoarseCells = 16384;
         /** smooth_weight's default. */
         static constexpr double kDefaultSmoothWeight = 1.0;
 
@@ -275,6 +277,18 @@ namespace twinmcs
         unsigned int getGuideCells() const { return static_cast<unsigned int>(guideOptions_.maxCells()); }
 
         /**
+         * Coarse guides first: n > 0 (default kDefaultGuideCoarseCells) builds each pair's guide first on a lattice
+         * of at most n cells (cheaper by about guide_cells / n) and plans with it when it reaches every pair from
+         * the start; the guide_cells lattice is built at once where it does not, and (recovery = guide) when the
+         * search first gets stuck, so that a recovery always follows the fine guides (docs/algorithms.md, "Coarse
+         * guides first"). Progress property "guide refinements".
+         * 0, or n >= guide_cells, or a set guide_resolution, or moving obstacles: the guide_cells lattice only.
+         * @throws ompl::Exception naming guide_coarse_cells unless 0 or >= 1000.
+         */
+        void setGuideCoarseCells(unsigned int cells);
+        unsigned int getGuideCoarseCells() const { return guideCoarseCells_; }
+
+        /**
          * How many pairs' guides are built at once, in threads of their own (the guides do not depend on one
          * another; the same guides whatever the number). Default: the machine's hardware threads
          * (std::thread::hardware_concurrency), at least 1. @throws ompl::Exception naming guide_threads unless >= 1.
@@ -322,8 +336,10 @@ namespace twinmcs
         unsigned long getYieldCount() const { return yields_; }
         /** Time the last solve() spent obtaining its guides (building, or finding them cached), s. */
         double getGuideSeconds() const { return guideSeconds_; }
-        /** Memory of the last solve()'s guides, bytes. */
+        /** Memory of the last solve()'s guides (coarse and fine), bytes. */
         unsigned long getGuideBytes() const { return guideBytes_; }
+        /** 1 if the last solve() replaced coarse guides by the fine ones (guide_coarse_cells), else 0. */
+        unsigned long getGuideRefinements() const { return refinements_; }
 
     protected:
         /**
@@ -405,6 +421,13 @@ namespace twinmcs
          */
         bool prepareGuides(const ompl::base::PlannerTerminationCondition &ptc);
         /**
+         * Builds the guides on `lattice` (timed and measured into the guide statistics) and hands them to the
+         * recovery. @return false if `ptc` stopped the build.
+         */
+        bool buildGuides(const PairGuideOptions &lattice, const ompl::base::PlannerTerminationCondition &ptc);
+        /** Replaces coarse guides by the guide_cells ones (see setGuideCoarseCells()); false if `ptc` stopped it. */
+        bool refineGuides(const ompl::base::PlannerTerminationCondition &ptc);
+        /**
          * Pairs make way for one another from `current` (StepRecovery::yield, yield_cells > 0, several pairs); on
          * success the states are appended to the path.
          */
@@ -444,6 +467,9 @@ namespace twinmcs
         unsigned int anytimePatience_{3};
         bool anytimePartial_{true};
         PairGuideOptions guideOptions_{};
+        unsigned int guideCoarseCells_{kDefaultGuideCoarseCells};
+        /** True while the run plans with the coarse guides (guide_coarse_cells). */
+        bool coarseGuides_{false};
         unsigned int candidateSamples_{8};
         unsigned int guideThreads_{1};
         unsigned int evaluationsPerStep_{kDefaultEvaluationsPerStep};
@@ -481,6 +507,7 @@ namespace twinmcs
         std::atomic<double> bestCost_{std::numeric_limits<double>::infinity()};
         std::atomic<double> guideSeconds_{0.0};
         std::atomic<unsigned long> guideBytes_{0};
+        std::atomic<unsigned long> refinements_{0};
     };
 
     using StepwisePlannerPtr = std::shared_ptr<StepwisePlanner>;
