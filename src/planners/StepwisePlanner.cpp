@@ -216,20 +216,8 @@ namespace twinmcs
         while (!exact_ && !ptc && steps_ < maxSteps_)
         {
             run.current = path_.back();
-            if (goalState_ != nullptr && encoding_->goalWithinStep(run.current))
-            {
-                if (pairs_ != nullptr)
-                    pairs_->timeStep(run.current, goalState_);
-                if (si_->isValid(goalState_) && si_->checkMotion(run.current, goalState_))
-                {
-                    path_.push_back(si_->cloneState(goalState_));
-                    ++steps_;
-                    exact_ = true;
-                    run.bestIndex = path_.size() - 1;
-                    run.goal.isSatisfied(goalState_, &run.bestDistance);
-                    break;
-                }
-            }
+            if (arrive(run))
+                break;
             const bool following = run.recoveryLeft > 0;
             const bool moved = stepOnce(run, problem, next, ptc);
             const bool guideFailed = following && !moved;
@@ -274,6 +262,22 @@ namespace twinmcs
         if (exact_ && anytime_)
             improvePath(*path, ptc);
         return exact_ ? ompl::base::PlannerStatus::EXACT_SOLUTION : ompl::base::PlannerStatus::APPROXIMATE_SOLUTION;
+    }
+
+    bool StepwisePlanner::arrive(Run &run)
+    {
+        if (goalState_ == nullptr || !encoding_->goalWithinStep(run.current))
+            return false;
+        if (pairs_ != nullptr)
+            pairs_->timeStep(run.current, goalState_);
+        if (!si_->isValid(goalState_) || !si_->checkMotion(run.current, goalState_))
+            return false;
+        path_.push_back(si_->cloneState(goalState_));
+        ++steps_;
+        exact_ = true;
+        run.bestIndex = path_.size() - 1;
+        run.goal.isSatisfied(goalState_, &run.bestDistance);
+        return true;
     }
 
     void StepwisePlanner::noteLast(Run &run)

@@ -77,7 +77,7 @@ namespace twinmcs
         /** step_patience's default. */
         static constexpr unsigned int kDefaultStepPatience = 100;
         /** guide_coarse_cells' default. */
-        static constexpr unsigned int kDefaultGuideCoarseCells = 16384;
+        static constexpr unsigned int kDefaultGuideCoarseCells = 65536;
         /** smooth_weight's default. */
         static constexpr double kDefaultSmoothWeight = 1.0;
 
@@ -358,7 +358,7 @@ namespace twinmcs
 
         /**
          * One step from `current` (not within one step of the goal) into `next`. `problem` holds the step's
-         * box and habitat; pairArrived() tells which pairs are within one step of their goals. Default: the
+         * box and habitat; pairs()->arrived() tells which pairs are within one step of their goals. Default: the
          * per-step optimiser's search (joint or prioritised). The termination condition must be polled in any
          * long loop. @return true if the state moved to a valid `next` along a valid motion, false for a wait.
          */
@@ -398,6 +398,11 @@ namespace twinmcs
          * stretch, or a bridge joins the goal. @return false when the run must end.
          */
         bool recoverIfStuck(Run &run, bool stuck, bool guideFailed, const ompl::base::PlannerTerminationCondition &ptc);
+        /**
+         * The goal, when it is within one step of the run's current state and the motion there is valid (its
+         * time set among moving obstacles): appended to the path. @return true if the goal was reached so.
+         */
+        bool arrive(Run &run);
         /** Notes the path's last state: the goal reached, or the nearest to it yet. */
         void noteLast(Run &run);
         /**
