@@ -72,11 +72,6 @@ namespace twinmcs
         return false;
     }
 
-    bool StepRecovery::guides(std::size_t k, const PairPose &pose) const
-    {
-        return k < guides_.size() && guides_[k] && std::isfinite(guides_[k]->costToGo(pose));
-    }
-
     double StepRecovery::robotShift(const PairPose &a, const PairPose &b)
     {
         return std::max((b.robotI() - a.robotI()).norm(), (b.robotJ() - a.robotJ()).norm());

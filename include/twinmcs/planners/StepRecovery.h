@@ -63,9 +63,6 @@ namespace twinmcs
          */
         static std::size_t oneStepLength(const std::vector<std::shared_ptr<const PairGuide>> &guides, double stepSize);
 
-        /** True if pair k has a guide and its guide reaches the goal from `pose`. */
-        bool guides(std::size_t k, const PairPose &pose) const;
-
         /**
          * One step along the guides from `current` into `next` (pairs within `arrivedDistance` px of their goal
          * poses' robot centres stay). @return false when no pair can move along its guide.

@@ -11,7 +11,6 @@
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/RandomNumbers.h>
 
-#include <array>
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
