@@ -16,7 +16,7 @@ namespace twinmcs
     {
         const ompl::base::SpaceInformationPtr &si = setup.spaceInformation();
         const ompl::base::PlannerPtr planner = info.make(si);
-        applyPlannerParams(*planner, info.name, params, "makePlannerConfig");
+        applyPlannerParams(*planner, info.name, params);
         // Set up as planScenario does, so that parameters the planner derives in setup() (e.g. a range of 0
         // meaning "choose one") show the values the runs use.
         try

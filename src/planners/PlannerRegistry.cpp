@@ -22,6 +22,8 @@
 #include <ompl/geometric/planners/rrt/TRRT.h>
 #include <ompl/util/Exception.h>
 
+#include <algorithm>
+#include <cctype>
 #include <memory>
 #include <utility>
 
@@ -101,33 +103,49 @@ namespace twinmcs
         return registry;
     }
 
+    namespace
+    {
+        // Names are compared as a user types them: surrounding blanks dropped, letters in either case.
+        std::string normalized(const std::string &name)
+        {
+            const auto first = name.find_first_not_of(" \t\n\r");
+            if (first == std::string::npos)
+                return "";
+            const auto last = name.find_last_not_of(" \t\n\r");
+            std::string out = name.substr(first, last - first + 1);
+            std::transform(out.begin(), out.end(), out.begin(),
+                           [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+            return out;
+        }
+    }  // namespace
+
     void PlannerRegistry::add(PlannerInfo info)
     {
-        if (info.name.empty())
-            throw ompl::Exception("PlannerRegistry", "a planner needs a name");
+        if (normalized(info.name).empty())
+            throw ompl::Exception("a planner needs a name");
         if (!info.make)
-            throw ompl::Exception("PlannerRegistry", "planner '" + info.name + "' has no factory");
+            throw ompl::Exception("planner '" + info.name + "' has no factory");
         if (contains(info.name))
-            throw ompl::Exception("PlannerRegistry", "planner name '" + info.name + "' is already registered");
+            throw ompl::Exception("planner name '" + info.name + "' is already registered");
         planners_.push_back(std::move(info));
     }
 
     bool PlannerRegistry::contains(const std::string &name) const
     {
-        for (const auto &p : planners_)
-            if (p.name == name)
-                return true;
-        return false;
+        const std::string wanted = normalized(name);
+        return std::any_of(planners_.begin(), planners_.end(),
+                           [&](const PlannerInfo &p) { return normalized(p.name) == wanted; });
     }
 
     const PlannerInfo &PlannerRegistry::find(const std::string &name) const
     {
+        const std::string wanted = normalized(name);
         for (const auto &p : planners_)
-            if (p.name == name)
+            if (normalized(p.name) == wanted)
                 return p;
         std::string known;
         for (const auto &p : planners_)
             known += (known.empty() ? "" : ", ") + p.name;
-        throw ompl::Exception("PlannerRegistry", "unknown planner '" + name + "'; known planners: " + known);
+        throw ompl::Exception("unknown planner '" + name + "'; known planners: " + known);
     }
 }  // namespace twinmcs

@@ -57,7 +57,7 @@ namespace twinmcs
     }  // namespace
 
     void applyPlannerParams(ompl::base::Planner &planner, const std::string &name,
-                            const std::vector<std::pair<std::string, std::string>> &params, const char *who)
+                            const std::vector<std::pair<std::string, std::string>> &params)
     {
         ompl::base::ParamSet &declared = planner.params();
         for (const auto &[key, value] : params)
@@ -69,7 +69,7 @@ namespace twinmcs
                 std::string known;
                 for (const auto &n : names)
                     known += (known.empty() ? "" : ", ") + n;
-                throw ompl::Exception(who, "planner '" + name + "' has no parameter '" + key + "'; its parameters: " + known);
+                throw ompl::Exception("planner '" + name + "' has no parameter '" + key + "'; its parameters: " + known);
             }
             bool accepted = false;
             try
@@ -81,40 +81,42 @@ namespace twinmcs
                 accepted = false;
             }
             if (!accepted)
-                throw ompl::Exception(who, "planner '" + name + "' refused " + key + "=" + value);
+                throw ompl::Exception("planner '" + name + "' refused " + key + "=" + value);
         }
     }
 
     Plan planScenario(const Scenario &scenario, const PlanRequest &request, const PlannerRegistry &registry)
     {
         if (!std::isfinite(request.timeLimit) || request.timeLimit <= 0.0)
-            throw ompl::Exception("planScenario", "time limit must be finite and positive, got " +
-                                                      std::to_string(request.timeLimit));
+            throw ompl::Exception("the time limit must be finite and positive, got " + std::to_string(request.timeLimit));
         const PlannerInfo &info = registry.find(request.planner);
+        // Plans and messages use the registered spelling of the name the user gave.
+        PlanRequest named = request;
+        named.planner = info.name;
         ompl::RNG::setSeed(omplSeed(request.seed));
 
         const ompl::time::point started = ompl::time::now();
         const ScenarioSetup setup(scenario);
         const ompl::base::SpaceInformationPtr &si = setup.spaceInformation();
         ompl::base::PlannerPtr planner = info.make(si);
-        applyPlannerParams(*planner, request.planner, request.params, "planScenario");
+        applyPlannerParams(*planner, named.planner, named.params);
         if (setup.timed() && !info.dynamic)
         {
             std::string dynamic;
             for (const PlannerInfo &p : registry.planners())
                 if (p.dynamic)
                     dynamic += (dynamic.empty() ? "" : ", ") + p.name;
-            return failedPlan(scenario, request, PlanStatus::Error,
-                              "scenario '" + scenario.name() + "' has moving obstacles; planner '" + request.planner +
+            return failedPlan(scenario, named, PlanStatus::Error,
+                              "scenario '" + scenario.name() + "' has moving obstacles; planner '" + named.planner +
                                   "' plans in static worlds only (dynamic planners: " + dynamic + ")");
         }
 
         // Checked here, by pair, rather than left to each planner: some OMPL planners only skip an invalid
         // goal sample and would report a timeout.
         if (const std::string why = setup.describeInvalidEndpoint(true); !why.empty())
-            return failedPlan(scenario, request, PlanStatus::InvalidStart, why);
+            return failedPlan(scenario, named, PlanStatus::InvalidStart, why);
         if (const std::string why = setup.describeInvalidEndpoint(false); !why.empty())
-            return failedPlan(scenario, request, PlanStatus::InvalidGoal, why);
+            return failedPlan(scenario, named, PlanStatus::InvalidGoal, why);
 
         ompl::base::ProblemDefinitionPtr pdef = setup.makeProblemDefinition();
         auto objective = std::make_shared<RejectionPathLengthObjective>(si);
@@ -150,14 +152,14 @@ namespace twinmcs
         const ompl::base::PlannerStatus solved = planner->solve(ptc);
         const double solvedAt = ompl::time::seconds(ompl::time::now() - started);
 
-        Plan plan = failedPlan(scenario, request, statusOf(solved), "");
+        Plan plan = failedPlan(scenario, named, statusOf(solved), "");
         const bool hasPath = (plan.status == PlanStatus::Exact || plan.status == PlanStatus::Approximate) &&
                              pdef->getSolutionPath() != nullptr;
         if (!hasPath)
         {
             if (plan.status == PlanStatus::Exact || plan.status == PlanStatus::Approximate)
                 plan.status = PlanStatus::Error;
-            plan.message = std::string("planner '") + request.planner + "' returned " + solved.asString();
+            plan.message = std::string("planner '") + named.planner + "' returned " + solved.asString();
         }
         else
         {
@@ -177,7 +179,7 @@ namespace twinmcs
             }
             // Exact only if the planner says so and the path's end really reaches the goal.
             const bool approximate = plan.status == PlanStatus::Approximate;
-            plan = setup.makePlan(path, request.planner, request.seed, 0.0);
+            plan = setup.makePlan(path, named.planner, request.seed, 0.0);
             if (approximate)
                 plan.status = PlanStatus::Approximate;
         }

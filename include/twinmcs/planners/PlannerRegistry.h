@@ -44,13 +44,20 @@ namespace twinmcs
         /** The registry of every built-in planner (OMPL's, and twinmcs's own). */
         static const PlannerRegistry &builtIn();
 
-        /** @throws ompl::Exception if the name is empty or already taken, or make is empty. */
+        /**
+         * @throws ompl::Exception if the name is empty or already taken (names compare as find() does), or make
+         * is empty.
+         */
         void add(PlannerInfo info);
 
-        /** @throws ompl::Exception naming the unknown planner and the known ones. */
+        /**
+         * The planner registered under `name`, compared without surrounding blanks and in either case ("RRTConnect",
+         * " rrtconnect" find "rrtconnect"); its PlannerInfo::name is the registered spelling.
+         * @throws ompl::Exception naming the unknown planner and the known ones.
+         */
         const PlannerInfo &find(const std::string &name) const;
 
-        /** True if a planner is registered under `name`. */
+        /** True if a planner is registered under `name`, compared as find() does. */
         bool contains(const std::string &name) const;
 
         /** All registered planners, in registration order. */

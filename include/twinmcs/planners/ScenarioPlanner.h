@@ -34,11 +34,11 @@ namespace twinmcs
 
     /**
      * Sets declared parameters of `planner` (named `name` in messages) by name, in order.
-     * @throws ompl::Exception prefixed with `who`, naming the planner, for a parameter it does not declare
+     * @throws ompl::Exception naming the planner for a parameter it does not declare
      *         (listing the ones it does) or a value it refuses ("refused KEY=VALUE").
      */
     void applyPlannerParams(ompl::base::Planner &planner, const std::string &name,
-                            const std::vector<std::pair<std::string, std::string>> &params, const char *who);
+                            const std::vector<std::pair<std::string, std::string>> &params);
 
     /**
      * Plans every pair of `scenario` with the requested planner and returns the plan with its metrics.
