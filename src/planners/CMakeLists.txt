@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: BSD-3-Clause
 twinmcs_add_component(planners
-  SOURCES PlannerRegistry.cpp RejectionPathLengthObjective.cpp ScenarioSetup.cpp ScenarioPlanner.cpp
+  SOURCES PlannerRegistry.cpp PlannerParameters.cpp PlanSeeding.cpp RejectionPathLengthObjective.cpp ScenarioSetup.cpp ScenarioPlanner.cpp
     StepFitness.cpp StepRecovery.cpp StepYield.cpp PathImprover.cpp StepwiseAnytime.cpp StepwisePlanner.cpp StepwiseParameters.cpp StepwiseStep.cpp
     StepwiseGuidance.cpp PairEncoding.cpp PairEncodingGuides.cpp RealVectorEncoding.cpp TwinMCS.cpp CuckooSearchPlanner.cpp
     ImperialistFireflyPlanner.cpp ArtificialBeeColonyPlanner.cpp

@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
+#include <twinmcs/planners/PlanSeeding.h>
 #include <twinmcs/planners/RejectionPathLengthObjective.h>
 
 #include <ompl/base/samplers/informed/RejectionInfSampler.h>
@@ -16,6 +17,9 @@ namespace twinmcs
     ompl::base::InformedSamplerPtr RejectionPathLengthObjective::allocInformedStateSampler(
         const ompl::base::ProblemDefinitionPtr &probDefn, unsigned int maxNumberCalls) const
     {
-        return std::make_shared<ompl::base::RejectionInfSampler>(probDefn, maxNumberCalls);
+        ompl::base::InformedSamplerPtr sampler;
+        PlanSeeding::seeded(
+            [&] { sampler = std::make_shared<ompl::base::RejectionInfSampler>(probDefn, maxNumberCalls); });
+        return sampler;
     }
 }  // namespace twinmcs

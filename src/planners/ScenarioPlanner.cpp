@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
+#include <twinmcs/planners/PlanSeeding.h>
 #include <twinmcs/planners/RejectionPathLengthObjective.h>
 #include <twinmcs/planners/ScenarioPlanner.h>
 #include <twinmcs/planners/ScenarioSetup.h>
@@ -7,7 +8,6 @@
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/geometric/PathSimplifier.h>
 #include <ompl/util/Exception.h>
-#include <ompl/util/RandomNumbers.h>
 #include <ompl/util/Time.h>
 
 #include <algorithm>
@@ -93,13 +93,19 @@ namespace twinmcs
         // Plans and messages use the registered spelling of the name the user gave.
         PlanRequest named = request;
         named.planner = info.name;
-        ompl::RNG::setSeed(omplSeed(request.seed));
+        // Every RNG of the plan takes its seed from the stream of request.seed, whatever runs in other threads.
+        PlanSeeding seeding(omplSeed(request.seed));
 
         const ompl::time::point started = ompl::time::now();
-        const ScenarioSetup setup(scenario);
+        std::optional<ScenarioSetup> made;
+        ompl::base::PlannerPtr planner;
+        seeding.run([&] {
+            made.emplace(scenario);
+            planner = info.make(made->spaceInformation());
+            applyPlannerParams(*planner, named.planner, named.params);
+        });
+        const ScenarioSetup &setup = *made;
         const ompl::base::SpaceInformationPtr &si = setup.spaceInformation();
-        ompl::base::PlannerPtr planner = info.make(si);
-        applyPlannerParams(*planner, named.planner, named.params);
         if (setup.timed() && !info.dynamic)
         {
             std::string dynamic;
@@ -118,27 +124,31 @@ namespace twinmcs
         if (const std::string why = setup.describeInvalidEndpoint(false); !why.empty())
             return failedPlan(scenario, named, PlanStatus::InvalidGoal, why);
 
-        ompl::base::ProblemDefinitionPtr pdef = setup.makeProblemDefinition();
-        auto objective = std::make_shared<RejectionPathLengthObjective>(si);
-        // A non-optimising planner stops at its first path (PRM would otherwise roadmap until the time limit);
-        // an optimising one keeps improving until its budget ends, and a step-wise planner with its anytime
-        // improvement improves its own path until that converges.
-        const auto *stepwise = dynamic_cast<const StepwisePlanner *>(planner.get());
-        if (!info.optimizing && !(stepwise != nullptr && stepwise->getAnytime()))
-            objective->setCostThreshold(objective->infiniteCost());
-        pdef->setOptimizationObjective(objective);
+        ompl::base::ProblemDefinitionPtr pdef;
         // The times of the first exact path and of the last better one, for planners that report them (RRT*, the
         // step-wise planners' anytime improvement); others have one exact path, when solve() returns.
         std::optional<double> firstExact, lastExact;
-        pdef->setIntermediateSolutionCallback(
-            [&](const ompl::base::Planner *, const std::vector<const ompl::base::State *> &, const ompl::base::Cost &) {
+        seeding.run([&] {
+            pdef = setup.makeProblemDefinition();
+            auto objective = std::make_shared<RejectionPathLengthObjective>(si);
+            // A non-optimising planner stops at its first path (PRM would otherwise roadmap until the time limit);
+            // an optimising one keeps improving until its budget ends, and a step-wise planner with its anytime
+            // improvement improves its own path until that converges.
+            const auto *stepwise = dynamic_cast<const StepwisePlanner *>(planner.get());
+            if (!info.optimizing && !(stepwise != nullptr && stepwise->getAnytime()))
+                objective->setCostThreshold(objective->infiniteCost());
+            pdef->setOptimizationObjective(objective);
+            pdef->setIntermediateSolutionCallback([&](const ompl::base::Planner *,
+                                                      const std::vector<const ompl::base::State *> &,
+                                                      const ompl::base::Cost &) {
                 const double t = ompl::time::seconds(ompl::time::now() - started);
                 if (!firstExact)
                     firstExact = t;
                 lastExact = t;
             });
-        planner->setProblemDefinition(pdef);
-        planner->setup();
+            planner->setProblemDefinition(pdef);
+            planner->setup();
+        });
 
         ompl::base::PlannerTerminationCondition ptc = ompl::base::timedPlannerTerminationCondition(request.timeLimit);
         if (request.maxIterations > 0)
@@ -168,8 +178,9 @@ namespace twinmcs
             {
                 ompl::geometric::PathGeometric simplified(path);
                 const double left = request.timeLimit - ompl::time::seconds(ompl::time::now() - started);
-                ompl::geometric::PathSimplifier simplifier(si, pdef->getGoal());
-                simplifier.simplify(simplified, std::max(left, 0.0));
+                std::optional<ompl::geometric::PathSimplifier> simplifier;
+                seeding.run([&] { simplifier.emplace(si, pdef->getGoal()); });
+                simplifier->simplify(simplified, std::max(left, 0.0));
                 // Every segment is certified again; a simplification that fails the check is not used.
                 if (simplified.check())
                 {

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include <twinmcs/metrics/PathMetrics.h>
+#include <twinmcs/planners/PlanSeeding.h>
 #include <twinmcs/planners/ScenarioSetup.h>
 #include <twinmcs/state_spaces/MultiPairStateSpace.h>
 #include <twinmcs/state_spaces/SpaceTimeGoalRegion.h>
@@ -7,7 +8,6 @@
 #include <twinmcs/state_spaces/StickPairStateSpace.h>
 #include <twinmcs/validity/CertifiedMotionValidator.h>
 #include <twinmcs/validity/PairValidityChecker.h>
-
 
 #include <ompl/util/Exception.h>
 
@@ -75,9 +75,16 @@ namespace twinmcs
       , si_(std::make_shared<ompl::base::SpaceInformation>(space_))
       , view_(space_)
     {
+        // Samplers allocated while a plan runs (OMPL's planners allocate theirs in solve()) take the plan's seeds.
+        space_->setStateSamplerAllocator([](const ompl::base::StateSpace *space) {
+            ompl::base::StateSamplerPtr sampler;
+            PlanSeeding::seeded([&] { sampler = space->allocDefaultStateSampler(); });
+            return sampler;
+        });
         si_->setStateValidityChecker(std::make_shared<PairValidityChecker>(si_, world_));
         si_->setMotionValidator(std::make_shared<CertifiedMotionValidator>(si_));
-        si_->setup();
+        // Setting up samples the space (OMPL's sanity checks): with the seeds of the plan running, if any.
+        PlanSeeding::seeded([this] { si_->setup(); });
         if (auto *spaceTime = dynamic_cast<SpaceTimePairStateSpace *>(space_.get()))
             spaceTime->setOrigin(SpaceTimePairStateSpace::pairState(startState().get()));
     }

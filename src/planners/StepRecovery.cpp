@@ -2,6 +2,7 @@
 #include <twinmcs/planners/StepRecovery.h>
 
 #include <twinmcs/planners/PathImprover.h>
+#include <twinmcs/planners/PlanSeeding.h>
 
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/geometric/PathGeometric.h>
@@ -11,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <string>
 #include <utility>
 
@@ -138,29 +140,34 @@ namespace twinmcs
         auto pdef = std::make_shared<ompl::base::ProblemDefinition>(si_);
         pdef->addStartState(current);
         pdef->setGoal(goal);
-        ompl::geometric::RRTConnect rrt(si_);
-        rrt.setProblemDefinition(pdef);
-        rrt.setup();
+        // The bridge's RNGs (its own, its trees' and its samplers') take the seeds of the plan running.
+        std::optional<ompl::geometric::RRTConnect> rrt;
+        PlanSeeding::seeded([&] {
+            rrt.emplace(si_);
+            rrt->setProblemDefinition(pdef);
+            rrt->setup();
+        });
         unsigned int polls = 0;
         // RRT-Connect polls its condition once an iteration: counting the polls makes the budget deterministic.
         const ompl::base::PlannerTerminationCondition budget = ompl::base::plannerOrTerminationCondition(
             ptc, ompl::base::PlannerTerminationCondition([&polls, iterations] { return ++polls > iterations; }));
-        const ompl::base::PlannerStatus status = rrt.solve(budget);
+        const ompl::base::PlannerStatus status = rrt->solve(budget);
         if (status != ompl::base::PlannerStatus::EXACT_SOLUTION)
         {
-            rrt.clear();
+            rrt->clear();
             return false;
         }
         auto &path = *pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>();
-        ompl::geometric::PathSimplifier simplifier(si_);
-        simplifier.reduceVertices(path);
-        simplifier.shortcutPath(path);
+        std::optional<ompl::geometric::PathSimplifier> simplifier;
+        PlanSeeding::seeded([&] { simplifier.emplace(si_); });
+        simplifier->reduceVertices(path);
+        simplifier->shortcutPath(path);
         // Every segment cut into steps of at most one step's length (the space's distance bounds how far any
         // point moves, so it bounds the robots' displacement), each piece checked again.
         PathImprover::cutIntoSteps(si_, path, stepSize_);
         for (std::size_t i = 1; i < path.getStateCount(); ++i)
             out.push_back(si_->cloneState(path.getState(i)));
-        rrt.clear();
+        rrt->clear();
         return true;
     }
 }  // namespace twinmcs

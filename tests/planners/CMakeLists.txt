@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: BSD-3-Clause
 twinmcs_add_test(test_planners_stepwise_planner SOURCES test_stepwise_planner.cpp LIBS twinmcs_planners twinmcs_io)
 twinmcs_add_test(test_planners_planner_registry SOURCES test_planner_registry.cpp LIBS twinmcs_planners)
+twinmcs_add_test(test_planners_plan_seeding SOURCES test_plan_seeding.cpp LIBS twinmcs_planners twinmcs_io)
 twinmcs_add_test(test_planners_twin_mcs SOURCES test_twin_mcs.cpp LIBS twinmcs_planners twinmcs_io Boost::filesystem)
 set_tests_properties(test_planners_twin_mcs PROPERTIES TIMEOUT 600)
 twinmcs_add_test(test_planners_pair_encoding SOURCES test_pair_encoding.cpp LIBS twinmcs_planners twinmcs_io)

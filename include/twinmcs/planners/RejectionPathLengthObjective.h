@@ -17,7 +17,7 @@ namespace twinmcs
     public:
         explicit RejectionPathLengthObjective(const ompl::base::SpaceInformationPtr &si);
 
-        /** A RejectionInfSampler over the problem. */
+        /** A RejectionInfSampler over the problem, made with the seeds of the plan running (PlanSeeding::seeded). */
         ompl::base::InformedSamplerPtr allocInformedStateSampler(const ompl::base::ProblemDefinitionPtr &probDefn,
                                                                  unsigned int maxNumberCalls) const override;
     };

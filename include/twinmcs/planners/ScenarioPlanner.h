@@ -44,8 +44,9 @@ namespace twinmcs
      * Plans every pair of `scenario` with the requested planner and returns the plan with its metrics.
      * Planning outcomes (no path, invalid start, ...) are plan statuses, not exceptions.
      *
-     * Call it once per process for reproducible results: OMPL's seed can only be set before its first
-     * random number generator exists.
+     * The same request gives the same plan (with maxIterations, for anytime planners too) in any process and
+     * in any thread, also while other threads plan: every random generator of the plan takes its seed from
+     * request.seed's stream (PlanSeeding), in the order of a plan made first in its process.
      *
      * @throws ompl::Exception for an unknown planner, an unknown parameter or a value the planner refuses,
      *         or a time limit that is not finite and positive.
