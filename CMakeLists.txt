@@ -12,6 +12,7 @@ endif()
 option(TWINMCS_BUILD_TESTS "Build the test suite" ON)
 option(TWINMCS_BUILD_EXAMPLES "Build the examples" ON)
 option(TWINMCS_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
+option(TWINMCS_BUILD_PYTHON "Build the Python package twinmcs (pybind11)" ON)
 option(TWINMCS_FUZZ "Build the libFuzzer targets in fuzz/ (clang++ only; see scripts/fuzz.sh)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
@@ -55,6 +56,9 @@ set_target_properties(twinmcs PROPERTIES VERSION ${PROJECT_VERSION}
 
 add_subdirectory(src/cli)
 add_subdirectory(tools)
+if(TWINMCS_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 include(TwinmcsInstall)
 
