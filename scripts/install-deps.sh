@@ -12,6 +12,7 @@ packages=(
   libyaml-cpp-dev nlohmann-json3-dev libcairo2-dev
   libbenchmark-dev
   clang libclang-rt-dev             # clang++ 14, libFuzzer, sanitizer runtimes (scripts/test-asan.sh, fuzz.sh)
+  python3-jsonschema python3-yaml python3-pytest   # tests/schemas/ (test_schemas)
 )
 missing=()
 for p in "${packages[@]}"; do
