@@ -55,6 +55,7 @@ set_target_properties(twinmcs PROPERTIES VERSION ${PROJECT_VERSION}
 
 add_subdirectory(src/cli)
 add_subdirectory(tools)
+add_subdirectory(docs)
 add_subdirectory(schemas)
 
 include(TwinmcsInstall)

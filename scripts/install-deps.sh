@@ -13,6 +13,7 @@ packages=(
   libbenchmark-dev
   clang libclang-rt-dev             # clang++ 14, libFuzzer, sanitizer runtimes (scripts/test-asan.sh, fuzz.sh)
   python3-jsonschema python3-yaml python3-pytest   # tests/schemas/ (test_schemas)
+  doxygen                           # the API reference (the docs target)
 )
 missing=()
 for p in "${packages[@]}"; do

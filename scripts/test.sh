@@ -1,12 +1,14 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: BSD-3-Clause
-# The README's second command (and CI's): installs what is needed, builds, and runs the whole test suite; then
-# runs it again built with AddressSanitizer and UndefinedBehaviorSanitizer (build-asan), and a short fuzzing pass
-# (build-fuzz; TWINMCS_FUZZ_RUNS executions per target, default 20000).
+# The README's second command (and CI's): installs what is needed, builds everything and the API reference
+# (which any Doxygen warning fails), and runs the whole test suite; then runs it again built with AddressSanitizer
+# and UndefinedBehaviorSanitizer (build-asan), and a short fuzzing pass (build-fuzz; TWINMCS_FUZZ_RUNS executions
+# per target, default 20000).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 bash "$root/scripts/install-deps.sh"
 bash "$root/scripts/build.sh"
+cmake --build "$root/build" --target docs
 cd "$root/build"
 # The Twin-MCS share of the guided-worlds sweep ("sanitizer") is for the sanitizer suite: the sweep itself runs here.
 ctest --output-on-failure -j"$(nproc)" -LE sanitizer

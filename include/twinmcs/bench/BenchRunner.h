@@ -19,8 +19,8 @@ namespace twinmcs
         /** The twinmcs executable the children run; empty (default): this process's own (/proc/self/exe). */
         std::string executable;
         /**
-         * The output directory. Each run's standard output and error go to `directory`/logs/<run id>.log and
-         * its plan file to `directory`/plans/<run id>.json (RunRecord::id()); both are kept, and the two
+         * The output directory. Each run's standard output and error go to `directory/logs/<run id>.log` and
+         * its plan file to `directory/plans/<run id>.json` (RunRecord::id()); both are kept, and the two
          * subdirectories are created if needed.
          */
         std::string directory;
@@ -40,8 +40,8 @@ namespace twinmcs
         /** Where the progress bar is drawn (usually std::cerr); null (default): nowhere. */
         std::ostream *progress{nullptr};
         /**
-         * True if `progress` is a terminal: the bar is redrawn in place with '\r'. Otherwise one line is written
-         * every 5 % of the runs (and at the end).
+         * True if `progress` is a terminal: the bar is redrawn in place (a carriage return). Otherwise one line
+         * is written every 5 % of the runs (and at the end).
          */
         bool progressIsTerminal{false};
     };
@@ -65,6 +65,7 @@ namespace twinmcs
     public:
         /**
          * @param scenarios the scenarios the specs name (by Scenario::name()); their validators are built here.
+         * @param options how the children run.
          * @throws ompl::Exception if jobs is 0, killAfter or memoryLimitMb is negative or not finite, or two
          *         scenarios share a name; ModelError if a scenario's obstacles cannot be prepared for validation.
          */

@@ -70,6 +70,8 @@ namespace twinmcs
 
         /**
          * One experiment named `name` with every record.
+         * @param name the experiment's name (the scenario's, in `twinmcs bench`).
+         * @param records the runs, of any planners and seeds.
          * @param properties experiment properties, "name TYPE" -> value (OMPL's Benchmark::addExperimentParameter
          *        layout; name one word of [A-Za-z0-9_], TYPE an SQL type such as INTEGER, REAL, BOOLEAN).
          * @throws ompl::Exception if `name` is empty or not one word, there are no records, a property key is

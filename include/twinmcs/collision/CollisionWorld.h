@@ -34,7 +34,9 @@ namespace twinmcs
         CollisionWorld(const CollisionWorld &) = delete;
         CollisionWorld &operator=(const CollisionWorld &) = delete;
 
+        /** The world's bounds. */
         const WorldBounds &bounds() const { return bounds_; }
+        /** The shape of every robot pair. */
         const PairGeometry &pairGeometry() const { return pair_; }
         /** All convex pieces at t = 0, static ones first. */
         const std::vector<ConvexPiece> &pieces() const { return pieces_; }

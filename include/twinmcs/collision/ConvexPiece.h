@@ -22,15 +22,23 @@ namespace twinmcs
         /** @throws ModelError unless vertices form a strictly convex CCW polygon of >= 3 vertices. */
         static ConvexPiece polygon(std::vector<Vec2> vertices, std::size_t obstacle, const ObstacleMotion &motion);
 
+        /** True for a circle, false for a polygon. */
         bool isCircle() const { return vertices_.empty(); }
+        /** A circle's centre at t = 0, px. */
         const Vec2 &center() const { return center_; }
+        /** A circle's radius, px. */
         double radius() const { return radius_; }
+        /** A polygon's vertices at t = 0, counter-clockwise, px (empty for a circle). */
         const std::vector<Vec2> &vertices() const { return vertices_; }
+        /** The index of the scenario obstacle the piece belongs to. */
         std::size_t obstacle() const { return obstacle_; }
+        /** That obstacle's motion. */
         const ObstacleMotion &motion() const { return motion_; }
+        ///@{
         /** Axis-aligned bounds at t = 0: min and max corners, px. */
         const Vec2 &aabbMin() const { return aabbMin_; }
         const Vec2 &aabbMax() const { return aabbMax_; }
+        ///@}
 
     private:
         ConvexPiece() = default;

@@ -19,7 +19,9 @@ namespace twinmcs
         /** @throws ModelError unless both are finite and positive. */
         PairGeometry(double robotRadius, double stickWidth);
 
+        /** The radius of each robot disc, px. */
         double robotRadius() const { return robotRadius_; }
+        /** The width of the stick, px. */
         double stickWidth() const { return stickWidth_; }
 
         /**

@@ -24,6 +24,8 @@ namespace twinmcs
 
         /**
          * The guide of `world`, `goal` and `options`: the cached one, or a new build (then cached).
+         * @param world the collision world the guide is for; @param goal the pair's goal pose;
+         * @param options the lattice options.
          * @param built set to true when this call built it (false when it was cached), if not null.
          * @param stop passed to the build (PairGuide's constructor): a build it stops is returned incomplete
          *        and not cached.

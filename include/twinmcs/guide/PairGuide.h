@@ -30,11 +30,16 @@ namespace twinmcs
         PairGuideOptions(double resolution = 0.0, unsigned int headings = 16, std::size_t maxCells = 1u << 18,
                          double safetyMargin = 1e-3);
 
+        /** The lattice spacing as given, px (0: chosen by the guide). */
         double resolution() const { return resolution_; }
+        /** Heading bins over the full turn. */
         unsigned int headings() const { return headings_; }
+        /** The most cells of the lattice. */
         std::size_t maxCells() const { return maxCells_; }
+        /** The clearance (px) at or below which a pose is invalid. */
         double safetyMargin() const { return safetyMargin_; }
 
+        /** True if every option is equal (the same lattice). */
         bool operator==(const PairGuideOptions &o) const
         {
             return resolution_ == o.resolution_ && headings_ == o.headings_ && maxCells_ == o.maxCells_ &&

@@ -27,7 +27,8 @@ namespace twinmcs
         static Obstacle circle(const Vec2 &center, double radius, ObstacleMotion motion = {});
 
         /**
-         * @param size width along the rectangle's own x axis and height, px; @param angle rad, CCW.
+         * @param center px; @param size width along the rectangle's own x axis and height, px; @param angle
+         *        rad, CCW; @param motion how it moves (default: static).
          * @throws ModelError ("center", "size", "angle") unless finite, sizes > 0.
          */
         static Obstacle rectangle(const Vec2 &center, const Vec2 &size, double angle, ObstacleMotion motion = {});
@@ -38,6 +39,7 @@ namespace twinmcs
          */
         static Obstacle polygon(std::vector<Vec2> points, ObstacleMotion motion = {});
 
+        /** Circle, rectangle or polygon. */
         Shape shape() const { return shape_; }
         /** Circle or rectangle centre at t = 0, or a polygon's first vertex (the reference point), px. */
         const Vec2 &center() const { return center_; }
@@ -49,6 +51,7 @@ namespace twinmcs
         double angle() const { return angle_; }
         /** The outline at t = 0: the polygon's points, or a rectangle's 4 corners counter-clockwise. Empty for circles. */
         const std::vector<Vec2> &outline() const { return outline_; }
+        /** How the reference point moves (static by default). */
         const ObstacleMotion &motion() const { return motion_; }
 
     private:

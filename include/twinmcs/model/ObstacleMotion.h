@@ -41,11 +41,17 @@ namespace twinmcs
          */
         static ObstacleMotion waypoints(std::vector<Vec2> points, double speed, Cycle cycle);
 
+        /** Static, linear or waypoints. */
         Type type() const { return type_; }
+        /** True for a static obstacle. */
         bool isStatic() const { return type_ == Type::Static; }
+        /** A linear motion's velocity, px/s. */
         const Vec2 &velocity() const { return velocity_; }
+        /** A waypoints motion's polyline, px; for Cycle::Loop the first point is repeated at the end. */
         const std::vector<Vec2> &points() const { return points_; }
+        /** A waypoints motion's speed, px/s. */
         double speed() const { return speed_; }
+        /** What a waypoints motion does at the end of its polyline. */
         Cycle cycle() const { return cycle_; }
 
         /** Displacement (px) of the reference point at time t (s) from where it is at t = 0; t < 0 acts as 0. */

@@ -14,8 +14,11 @@ namespace twinmcs
      */
     struct PairPose
     {
+        /** The stick centre, px. */
         Vec2 center{Vec2::Zero()};
+        /** The direction from robot i to robot j, rad. */
         double heading{0.0};
+        /** The distance between the robot centres, px. */
         double separation{0.0};
 
         /** Unit vector along the heading. */

@@ -23,10 +23,13 @@ namespace twinmcs
         /** @throws ModelError ("waypoints") if empty, a value is not finite, or times do not strictly increase. */
         explicit PairTrajectory(std::vector<Waypoint> waypoints);
 
+        /** The waypoints, times strictly increasing. */
         const std::vector<Waypoint> &waypoints() const { return waypoints_; }
         /** Number of segments (waypoints - 1). */
         std::size_t segmentCount() const { return waypoints_.size() - 1; }
+        /** The time of the first waypoint, s. */
         double startTime() const { return waypoints_.front()[0]; }
+        /** The time of the last waypoint, s. */
         double endTime() const { return waypoints_.back()[0]; }
         /** The pose at waypoint k. */
         PairPose poseAtWaypoint(std::size_t k) const;

@@ -30,7 +30,9 @@ namespace twinmcs
     /** One pair's part of a plan: its name and timed waypoints. */
     struct PlanPair
     {
+        /** The pair's name in the scenario. */
         std::string name;
+        /** [t, x_i, y_i, x_j, y_j] (s, px); the first is the pair's start. */
         std::vector<Waypoint> waypoints;
     };
 
@@ -40,14 +42,21 @@ namespace twinmcs
      */
     struct Plan
     {
+        /** The format's name and version; the readers accept "twinmcs-plan/1" only. */
         std::string format{"twinmcs-plan/1"};
+        /** The scenario's name. */
         std::string scenario;
+        /** The planner's name. */
         std::string planner;
+        /** The random seed the plan was made with. */
         std::uint64_t seed{0};
+        /** How the planning ended. */
         PlanStatus status{PlanStatus::Error};
+        /** The time the planning call took, s. */
         double planningTime{0.0};
         /** Why, for invalid_*, timeout and error (empty otherwise). */
         std::string message;
+        /** Every pair's waypoints (may be empty for invalid_*, timeout and error). */
         std::vector<PlanPair> pairs;
         /** Per pair name: metric name -> value (path_length, steps, turns, ...). */
         std::map<std::string, std::map<std::string, double>> metrics;

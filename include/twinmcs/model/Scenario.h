@@ -24,13 +24,19 @@ namespace twinmcs
         Scenario(std::string name, const WorldBounds &bounds, const RobotSpec &robot, const StickSpec &stick,
                  double goalTolerance, std::vector<Obstacle> obstacles, std::vector<PairSpec> pairs);
 
+        /** The scenario's name. */
         const std::string &name() const { return name_; }
+        /** The world's bounds. */
         const WorldBounds &bounds() const { return bounds_; }
+        /** The robots (every robot alike). */
         const RobotSpec &robot() const { return robot_; }
+        /** The stick (every pair's alike). */
         const StickSpec &stick() const { return stick_; }
         /** A pair has arrived when both robots are within this distance of their goals, px. */
         double goalTolerance() const { return goalTolerance_; }
+        /** The obstacles at t = 0, with their motions. */
         const std::vector<Obstacle> &obstacles() const { return obstacles_; }
+        /** The robot pairs, one or more, in file order. */
         const std::vector<PairSpec> &pairs() const { return pairs_; }
         /** True when at least one obstacle moves. */
         bool hasMovingObstacles() const;

@@ -15,10 +15,13 @@ namespace twinmcs
          */
         WorldBounds(double xmin, double ymin, double xmax, double ymax);
 
+        ///@{
+        /** A corner's coordinate, px. */
         double xmin() const { return xmin_; }
         double ymin() const { return ymin_; }
         double xmax() const { return xmax_; }
         double ymax() const { return ymax_; }
+        ///@}
         /** Width (x extent) in px. */
         double width() const { return xmax_ - xmin_; }
         /** Height (y extent) in px. */

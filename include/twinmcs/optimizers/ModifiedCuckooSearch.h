@@ -110,19 +110,22 @@ namespace twinmcs
 
         /**
          * Eq. 11 with its clamp: min(alphaMax, alpha * exp(+-1 / n)).
-         * @param alpha the current step size (> 0); @param n Max_ITER (>= 1); @param alphaMax the clamp.
+         * @param alpha the current step size (> 0); @param n Max_ITER (>= 1); @param update the sign of the
+         *        exponent (AlphaUpdate); @param alphaMax the clamp.
          */
         static double nextAlpha(double alpha, std::size_t n, AlphaUpdate update, double alphaMax);
 
         /**
          * Eq. 10 with its clamp: min(clamp, p + rand * p / n).
-         * @param p the current switching probability; @param rand a draw in [0, 1); @param n Max_ITER (>= 1).
+         * @param p the current switching probability; @param rand a draw in [0, 1); @param n Max_ITER (>= 1);
+         * @param clamp the largest result.
          */
         static double nextSwitching(double p, double rand, std::size_t n, double clamp);
 
         /**
          * Eq. 1 (Rajabioun): the egg-laying radius E * eggs / totalEggs * width for one variable.
-         * @param width the variable's search range (upper - lower), in its unit; totalEggs >= 1.
+         * @param coefficient E (elr_coefficient); @param eggs the cuckoo's eggs; @param totalEggs all cuckoos'
+         *        eggs (>= 1); @param width the variable's search range (upper - lower), in its unit.
          */
         static double eggLayingRadius(double coefficient, std::size_t eggs, std::size_t totalEggs, double width);
 

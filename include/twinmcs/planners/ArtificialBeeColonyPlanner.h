@@ -28,12 +28,14 @@ namespace twinmcs
         explicit ArtificialBeeColonyPlanner(const ompl::base::SpaceInformationPtr &si);
         ~ArtificialBeeColonyPlanner() override = default;
 
+        ///@{
         /**
          * The artificial bee colony the planner uses, whose parameters the planner declares (its table,
          * ArtificialBeeColony::declareParameters): by name through params(), or typed here.
          */
         const ArtificialBeeColony &optimizer() const { return *abc_; }
         ArtificialBeeColony &optimizer() { return *abc_; }
+        ///@}
 
     private:
         std::shared_ptr<ArtificialBeeColony> abc_;

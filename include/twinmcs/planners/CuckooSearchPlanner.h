@@ -25,12 +25,14 @@ namespace twinmcs
         explicit CuckooSearchPlanner(const ompl::base::SpaceInformationPtr &si);
         ~CuckooSearchPlanner() override = default;
 
+        ///@{
         /**
          * The cuckoo search the planner uses, whose parameters the planner declares (its table,
          * CuckooSearch::declareParameters): by name through params(), or typed here.
          */
         const CuckooSearch &optimizer() const { return *cs_; }
         CuckooSearch &optimizer() { return *cs_; }
+        ///@}
 
     private:
         std::shared_ptr<CuckooSearch> cs_;

@@ -32,12 +32,14 @@ namespace twinmcs
         explicit ImperialistFireflyPlanner(const ompl::base::SpaceInformationPtr &si);
         ~ImperialistFireflyPlanner() override = default;
 
+        ///@{
         /**
          * The imperialist competitive firefly search the planner uses, whose parameters the planner declares (its table,
          * ImperialistFireflySearch::declareParameters): by name through params(), or typed here.
          */
         const ImperialistFireflySearch &optimizer() const { return *icfa_; }
         ImperialistFireflySearch &optimizer() { return *icfa_; }
+        ///@}
 
     private:
         std::shared_ptr<ImperialistFireflySearch> icfa_;

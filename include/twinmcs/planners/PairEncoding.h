@@ -36,7 +36,8 @@ namespace twinmcs
     {
     public:
         /**
-         * @param si the problem's space information (its checker is `checker`); @param goalState the goal state
+         * @param si the problem's space information (its checker is `checker`); @param checker that checker
+         *        (the pairs' geometry and world); @param goalState the goal state
          *        (owned by the caller, outlives the encoding); @param settings and @param fitness the planner's.
          */
         PairEncoding(ompl::base::SpaceInformationPtr si, const PairValidityChecker &checker,

@@ -63,6 +63,7 @@ namespace twinmcs
                              ompl::RNG &rng) const;
         /** True (default): every round also makes partial shortcuts; false: whole-state shortcuts only. */
         void setPartial(bool partial) { partial_ = partial; }
+        /** See setPartial(). */
         bool getPartial() const { return partial_; }
 
         /**

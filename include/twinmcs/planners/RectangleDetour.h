@@ -27,7 +27,9 @@ namespace twinmcs
         /** An axis-aligned rectangle, px. */
         struct Rectangle
         {
+            /** The lower-left corner. */
             Vec2 min;
+            /** The upper-right corner. */
             Vec2 max;
         };
 

@@ -15,6 +15,7 @@ namespace twinmcs
     class RejectionPathLengthObjective : public ompl::base::PathLengthOptimizationObjective
     {
     public:
+        /** The path length objective over `si`'s space. */
         explicit RejectionPathLengthObjective(const ompl::base::SpaceInformationPtr &si);
 
         /** A RejectionInfSampler over the problem. */

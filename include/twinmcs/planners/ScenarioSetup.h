@@ -30,9 +30,13 @@ namespace twinmcs
         /** @throws ModelError if an obstacle cannot be decomposed; ompl::Exception on more pairs than supported. */
         explicit ScenarioSetup(const Scenario &scenario);
 
+        /** The scenario (a copy). */
         const Scenario &scenario() const { return scenario_; }
+        /** Its collision world. */
         const std::shared_ptr<const CollisionWorld> &world() const { return world_; }
+        /** The space information, set up with the validity checker and motion validator. */
         const ompl::base::SpaceInformationPtr &spaceInformation() const { return si_; }
+        /** Reads the pairs' poses (and time) out of a state of the space. */
         const PairStateView &view() const { return view_; }
         /** True if the scenario has moving obstacles: states then carry time (SpaceTimePairStateSpace). */
         bool timed() const { return view_.timed(); }

@@ -52,22 +52,28 @@ namespace twinmcs
         explicit ShortestDistancePlanner(const ompl::base::SpaceInformationPtr &si);
         ~ShortestDistancePlanner() override;
 
+        /** StepwisePlanner::clear(), and forgets the rectangles of the last solve()'s world. */
         void clear() override;
 
         /** Directions of the centre's motion, >= 4; default 72. @throws ompl::Exception naming headings and the value otherwise. */
         void setHeadingCount(unsigned int count);
+        /** See setHeadingCount(). */
         unsigned int getHeadingCount() const { return headingCount_; }
         /** Stick rotations on each side, <= 20; default 2. @throws ompl::Exception naming rotations and the value otherwise. */
         void setRotationCount(unsigned int count);
+        /** See setRotationCount(). */
         unsigned int getRotationCount() const { return rotationCount_; }
         /** The rotation increment, rad, in (0, pi/2]; default 5 degrees. @throws ompl::Exception naming rotation_step and the value otherwise. */
         void setRotationStep(double step);
+        /** See setRotationStep(). */
         double getRotationStep() const { return rotationStep_; }
         /** Added to the pair's reach when the obstacles' rectangles are inflated, px, finite and >= 0; default 2. @throws ompl::Exception naming rectangle_margin and the value otherwise. */
         void setRectangleMargin(double margin);
+        /** See setRectangleMargin(). */
         double getRectangleMargin() const { return rectangleMargin_; }
         /** Weight of the heading error (times the reach, px per rad), finite and >= 0; default 1. @throws ompl::Exception naming heading_weight and the value otherwise. */
         void setHeadingWeight(double weight);
+        /** See setHeadingWeight(). */
         double getHeadingWeight() const { return headingWeight_; }
 
     protected:

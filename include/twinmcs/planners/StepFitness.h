@@ -37,27 +37,33 @@ namespace twinmcs
 
         /** w_g, >= 0 and finite. @throws ompl::Exception naming goal_weight and the value otherwise. */
         void setGoalWeight(double weight);
+        /** See setGoalWeight(). */
         double getGoalWeight() const { return goalWeight_; }
         /** w1, >= 0 and finite. @throws ompl::Exception naming stick_weight and the value otherwise. */
         void setStickWeight(double weight);
+        /** See setStickWeight(). */
         double getStickWeight() const { return stickWeight_; }
         /** w2, >= 0 and finite. @throws ompl::Exception naming obstacle_weight and the value otherwise. */
         void setObstacleWeight(double weight);
+        /** See setObstacleWeight(). */
         double getObstacleWeight() const { return obstacleWeight_; }
         /** D_th, px, > 0 and finite. @throws ompl::Exception naming clearance_threshold and the value otherwise. */
         void setClearanceThreshold(double threshold);
+        /** See setClearanceThreshold(). */
         double getClearanceThreshold() const { return clearanceThreshold_; }
         /**
          * w_s, >= 0 and finite: the weight of the smoothness term, which is not the paper's (docs/algorithms.md,
          * "Smooth steps"). @throws ompl::Exception naming smooth_weight and the value otherwise.
          */
         void setSmoothWeight(double weight);
+        /** See setSmoothWeight(). */
         double getSmoothWeight() const { return smoothWeight_; }
         /**
          * The penalty added to an invalid (colliding) candidate, > 0 and finite; candidates at or above it are
          * never chosen. @throws ompl::Exception naming collision_penalty and the value otherwise.
          */
         void setCollisionPenalty(double penalty);
+        /** See setCollisionPenalty(). */
         double getCollisionPenalty() const { return collisionPenalty_; }
 
         /**
@@ -103,7 +109,8 @@ namespace twinmcs
 
         /**
          * f2 of a joint candidate: the clearance terms of every pair against every obstacle of `world` (at
-         * time t, s) and of every two pairs. @param poses the candidate poses, `count` of them.
+         * time t, s) and of every two pairs. @param world the obstacles; @param poses the candidate poses;
+         * @param count how many poses; @param t the time, s.
          */
         double obstacleTerm(const CollisionWorld &world, const PairPose *poses, std::size_t count, double t = 0.0) const;
 

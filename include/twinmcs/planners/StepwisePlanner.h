@@ -90,8 +90,11 @@ namespace twinmcs
         ~StepwisePlanner() override;
 
         using ompl::base::Planner::solve;
+        /** Algorithm 2, a step at a time (see the class comment), until the goal, giving up, or `ptc`. */
         ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override;
+        /** Forgets the last solve() (its path, statistics and recovery state) and reseeds the generator. */
         void clear() override;
+        /** As ompl::base::Planner::setup(). */
         void setup() override;
         /** The search's path (tag 0, in order, edges between consecutive states), a sample of the candidates
          *  evaluated at each step (tag 1, an edge from the state the step started at) and, after an anytime
@@ -119,10 +122,12 @@ namespace twinmcs
 
         /** True (default): project the proposed separation onto the stick tolerance; false: reject it. */
         void setProjectSeparation(bool project) { settings_.projectSeparation = project; }
+        /** See setProjectSeparation(). */
         bool getProjectSeparation() const { return settings_.projectSeparation; }
 
         /** True (default): every step moves the fastest robot exactly step_size; false: at most step_size. */
         void setFullStep(bool full) { settings_.fullStep = full; }
+        /** See setFullStep(). */
         bool getFullStep() const { return settings_.fullStep; }
 
         /**
@@ -133,6 +138,7 @@ namespace twinmcs
          * @throws ompl::Exception naming habitat and the value for anything else.
          */
         void setHabitat(const std::string &habitat);
+        /** See setHabitat(). */
         std::string getHabitat() const
         {
             return settings_.guideHabitat ? "guide" : settings_.goalHabitat ? "goal" : "current";
@@ -146,6 +152,7 @@ namespace twinmcs
          * (twice the evaluations a step for two pairs). @throws ompl::Exception naming stepping and the value otherwise.
          */
         void setStepping(const std::string &stepping);
+        /** See setStepping(). */
         std::string getStepping() const { return prioritised_ ? "prioritised" : "joint"; }
 
         /**
@@ -157,6 +164,7 @@ namespace twinmcs
          * are reported ("fitness evaluations per step").
          */
         void setEvaluationsPerStep(unsigned int evaluations) { evaluationsPerStep_ = evaluations; }
+        /** See setEvaluationsPerStep(). */
         unsigned int getEvaluationsPerStep() const { return evaluationsPerStep_; }
 
         /**
@@ -166,6 +174,7 @@ namespace twinmcs
          * spent exactly). Default kDefaultStepPatience.
          */
         void setStepPatience(unsigned int evaluations) { stepPatience_ = evaluations; }
+        /** See setStepPatience(). */
         unsigned int getStepPatience() const { return stepPatience_; }
 
         /**
@@ -175,6 +184,7 @@ namespace twinmcs
          * evaluation budget or a patience is set (it then buys other evaluations).
          */
         void setSkipUnchanged(bool skip) { skipUnchanged_ = skip; }
+        /** See setSkipUnchanged(). */
         bool getSkipUnchanged() const { return skipUnchanged_; }
 
         /**
@@ -197,6 +207,7 @@ namespace twinmcs
          * @throws ompl::Exception naming goal_term and the value for anything else.
          */
         void setGoalTerm(const std::string &term);
+        /** See setGoalTerm(). */
         std::string getGoalTerm() const { return settings_.guidedGoal ? "guide" : "straight"; }
 
         /**
@@ -209,6 +220,7 @@ namespace twinmcs
          * max_stalls waits in a row. @throws ompl::Exception naming recovery and the value otherwise.
          */
         void setRecovery(const std::string &recovery);
+        /** See setRecovery(). */
         std::string getRecovery() const { return settings_.recover ? "guide" : "none"; }
 
         /** Steps without progress that make a search stuck. @throws ompl::Exception naming stuck_steps unless >= 1. */
@@ -226,6 +238,7 @@ namespace twinmcs
          * reach it (the goal is then most likely sealed off). Default 100000.
          */
         void setBridgeIterations(unsigned int iterations) { bridgeIterations_ = iterations; }
+        /** See setBridgeIterations(). */
         unsigned int getBridgeIterations() const { return bridgeIterations_; }
 
         /**
@@ -237,6 +250,7 @@ namespace twinmcs
          * yielding off (then only the bridge parts pairs). Default 20000.
          */
         void setYieldCells(unsigned int cells) { yieldCells_ = cells; }
+        /** See setYieldCells(). */
         unsigned int getYieldCells() const { return yieldCells_; }
 
         /**
@@ -247,6 +261,7 @@ namespace twinmcs
          * definition (and passed to its intermediate-solution callback). Not among moving obstacles.
          */
         void setAnytime(bool anytime);
+        /** See setAnytime(). */
         bool getAnytime() const { return anytime_; }
         /** Rounds without a better path that end the improvement. @throws ompl::Exception naming anytime_patience unless >= 1. */
         void setAnytimePatience(unsigned int rounds);
@@ -257,6 +272,7 @@ namespace twinmcs
          * (PathImprover::partialShortcut); false: whole-state shortcuts only.
          */
         void setAnytimePartial(bool partial) { anytimePartial_ = partial; }
+        /** See setAnytimePartial(). */
         bool getAnytimePartial() const { return anytimePartial_; }
 
         /**
@@ -264,15 +280,18 @@ namespace twinmcs
          * @throws ompl::Exception naming guide_resolution unless finite and >= 0.
          */
         void setGuideResolution(double resolution);
+        /** See setGuideResolution(). */
         double getGuideResolution() const { return guideOptions_.resolution(); }
         /** The guide's heading bins. @throws ompl::Exception naming guide_headings unless a multiple of 4. Default 16. */
         void setGuideHeadings(unsigned int headings);
+        /** See setGuideHeadings(). */
         unsigned int getGuideHeadings() const { return guideOptions_.headings(); }
         /**
          * The most lattice cells of one pair's guide (8 bytes each). @throws ompl::Exception naming guide_cells
          * unless >= 1000. Default 262144.
          */
         void setGuideCells(unsigned int cells);
+        /** See setGuideCells(). */
         unsigned int getGuideCells() const { return static_cast<unsigned int>(guideOptions_.maxCells()); }
 
         /**
@@ -285,6 +304,7 @@ namespace twinmcs
          * @throws ompl::Exception naming guide_coarse_cells unless 0 or >= 1000.
          */
         void setGuideCoarseCells(unsigned int cells);
+        /** See setGuideCoarseCells(). */
         unsigned int getGuideCoarseCells() const { return guideCoarseCells_; }
 
         /**
@@ -293,40 +313,57 @@ namespace twinmcs
          * (std::thread::hardware_concurrency), at least 1. @throws ompl::Exception naming guide_threads unless >= 1.
          */
         void setGuideThreads(unsigned int threads);
+        /** See setGuideThreads(). */
         unsigned int getGuideThreads() const { return guideThreads_; }
 
         /** Candidates kept per step for getPlannerData() (0: none); default 8. */
         void setCandidateSamples(unsigned int samples) { candidateSamples_ = samples; }
+        /** See setCandidateSamples(). */
         unsigned int getCandidateSamples() const { return candidateSamples_; }
 
         /** The fitness weights and thresholds (see StepFitness); the setters forward and validate. */
         void setGoalWeight(double w) { fitness_.setGoalWeight(w); }
+        /** See setGoalWeight(). */
         double getGoalWeight() const { return fitness_.getGoalWeight(); }
+        /** w1 (StepFitness::setStickWeight()). */
         void setStickWeight(double w) { fitness_.setStickWeight(w); }
+        /** See setStickWeight(). */
         double getStickWeight() const { return fitness_.getStickWeight(); }
+        /** w2 (StepFitness::setObstacleWeight()). */
         void setObstacleWeight(double w) { fitness_.setObstacleWeight(w); }
+        /** See setObstacleWeight(). */
         double getObstacleWeight() const { return fitness_.getObstacleWeight(); }
+        /** D_th, px (StepFitness::setClearanceThreshold()). */
         void setClearanceThreshold(double d) { fitness_.setClearanceThreshold(d); }
+        /** See setClearanceThreshold(). */
         double getClearanceThreshold() const { return fitness_.getClearanceThreshold(); }
+        /** The collision penalty (StepFitness::setCollisionPenalty()). */
         void setCollisionPenalty(double p) { fitness_.setCollisionPenalty(p); }
         /** w_s (StepFitness::smoothPart; robot pairs only); default kDefaultSmoothWeight, 0 in the paper's reading. */
         void setSmoothWeight(double w) { fitness_.setSmoothWeight(w); }
+        /** See setSmoothWeight(). */
         double getSmoothWeight() const { return fitness_.getSmoothWeight(); }
+        /** See setCollisionPenalty(). */
         double getCollisionPenalty() const { return fitness_.getCollisionPenalty(); }
+        /** The fitness these weights and thresholds configure. */
         const StepFitness &fitness() const { return fitness_; }
 
         /** The per-step optimiser (null for a planner with a deterministic step rule). */
         const StepOptimizerPtr &getOptimizer() const { return optimizer_; }
 
+        ///@{
         /** Statistics of the last solve(): steps (moves and waits), fitness evaluations, waits. */
         unsigned long getStepCount() const { return steps_; }
         unsigned long getEvaluationCount() const { return evaluations_; }
         unsigned long getStallCount() const { return stalls_; }
+        ///@}
         /** The smallest distance to the goal reached by the last solve() (goal's distance measure). */
         double getBestGoalDistance() const { return bestDistance_; }
+        ///@{
         /** Guide-following stretches and RRT-Connect bridges of the last solve(). */
         unsigned long getRecoveryCount() const { return recoveries_; }
         unsigned long getBridgeCount() const { return bridges_; }
+        ///@}
         /** Better paths the anytime improvement found in the last solve(). */
         unsigned long getImprovementCount() const { return improvements_; }
         /** The cost of the best exact path of the last solve() under its objective (infinity before one). */
@@ -344,6 +381,7 @@ namespace twinmcs
         /**
          * For a planner whose steps follow a deterministic rule instead of a per-step optimiser (SDA): no
          * optimiser; the derived class overrides takeStep() and requiresPairs().
+         * @param si the space information; @param name the planner's name.
          * @param rule a short name of the rule for the log, e.g. "shortest distance".
          * @throws ompl::Exception if si is null.
          */

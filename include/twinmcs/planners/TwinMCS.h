@@ -35,12 +35,14 @@ namespace twinmcs
         explicit TwinMCS(const ompl::base::SpaceInformationPtr &si);
         ~TwinMCS() override = default;
 
+        ///@{
         /**
          * The modified cuckoo search the planner uses, whose parameters the planner declares (its table,
          * ModifiedCuckooSearch::declareParameters): by name through params(), or typed here.
          */
         const ModifiedCuckooSearch &optimizer() const { return *mcs_; }
         ModifiedCuckooSearch &optimizer() { return *mcs_; }
+        ///@}
 
     protected:
         void configureOptimizer() override;

@@ -8,9 +8,12 @@ namespace twinmcs
     /** A colour, each channel in [0, 1]. */
     struct Rgb
     {
+        ///@{
+        /** Red, green and blue, in [0, 1]. */
         double r;
         double g;
         double b;
+        ///@}
     };
 
     /**

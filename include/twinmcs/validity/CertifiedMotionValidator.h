@@ -61,6 +61,7 @@ namespace twinmcs
          * invalid (conservatively); default 100000.
          */
         void setMaxSteps(unsigned int steps);
+        /** See setMaxSteps(). */
         unsigned int getMaxSteps() const { return maxSteps_; }
 
     private:

@@ -46,10 +46,13 @@ namespace twinmcs
          */
         double clearance(const PairStateView::Poses &poses, double cap = CollisionWorld::kNoCap, double t = 0.0) const;
 
+        /** The world the states are checked in. */
         const CollisionWorld &world() const { return *world_; }
         /** The world, shared (for precomputed structures, such as guides, that are keyed on it). */
         const std::shared_ptr<const CollisionWorld> &sharedWorld() const { return world_; }
+        /** Reads the pairs' poses (and time) out of a state. */
         const PairStateView &view() const { return view_; }
+        /** The clearance (px) at or below which a state is invalid. */
         double safetyMargin() const { return safetyMargin_; }
 
         /** Default safety margin, px. */

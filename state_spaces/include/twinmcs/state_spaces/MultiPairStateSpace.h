@@ -19,6 +19,7 @@ namespace twinmcs
         class StateType : public ompl::base::CompoundStateSpace::StateType
         {
         public:
+            ///@{
             /** The state of pair k. */
             StickPairStateSpace::StateType *pair(unsigned int k)
             {
@@ -28,15 +29,18 @@ namespace twinmcs
             {
                 return as<StickPairStateSpace::StateType>(k);
             }
+            ///@}
         };
 
         /**
-         * @param pairCount N >= 1; the other arguments as for StickPairStateSpace (all pairs alike).
+         * @param pairCount N >= 1.
+         * @param length,tolerance,reach as for StickPairStateSpace (all pairs alike).
          * @throws ompl::Exception if pairCount is 0 or a geometry argument is invalid.
          */
         MultiPairStateSpace(unsigned int pairCount, double length, double tolerance, double reach);
         ~MultiPairStateSpace() override = default;
 
+        /** N, the number of pairs. */
         unsigned int pairCount() const { return getSubspaceCount(); }
         /** The subspace of pair k. @throws ompl::Exception if k >= pairCount(). */
         const StickPairStateSpacePtr &pairSpace(unsigned int k) const;
@@ -45,6 +49,7 @@ namespace twinmcs
 
         /** Allocates a StateType (as OMPL's SE2StateSpace does), so that `as<StateType>()` is well defined. */
         ompl::base::State *allocState() const override;
+        /** Frees a state allocState() made. */
         void freeState(ompl::base::State *state) const override;
 
         /** Registers the stick centres of the first two pairs (or the one pair) as the default projection. */

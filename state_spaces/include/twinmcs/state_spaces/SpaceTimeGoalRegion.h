@@ -31,6 +31,7 @@ namespace twinmcs
 
         /** The pair-space distance of the state's configuration from the goal configuration. */
         double distanceGoal(const ompl::base::State *state) const override;
+        /** The goal configuration at a time drawn uniformly in [its earliest arrival, horizon], s. */
         void sampleGoal(ompl::base::State *state) const override;
         /** Unbounded: every sample has another time. */
         unsigned int maxSampleCount() const override { return std::numeric_limits<unsigned int>::max(); }

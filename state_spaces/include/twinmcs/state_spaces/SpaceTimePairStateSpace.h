@@ -25,9 +25,11 @@ namespace twinmcs
     class SpaceTimePairStateSpace : public ompl::base::CompoundStateSpace
     {
     public:
+        ///@{
         /** Subspace indices. */
         static constexpr unsigned int kPairs = 0;
         static constexpr unsigned int kTime = 1;
+        ///@}
 
         /**
          * @param pairSpace a StickPairStateSpace or MultiPairStateSpace (its bounds set);
@@ -44,6 +46,7 @@ namespace twinmcs
         /** s. */
         double horizon() const { return horizon_; }
 
+        ///@{
         /** The configuration part of a state of this space. */
         static const ompl::base::State *pairState(const ompl::base::State *state)
         {
@@ -53,11 +56,13 @@ namespace twinmcs
         {
             return state->as<ompl::base::CompoundState>()->components[kPairs];
         }
+        ///@}
         /** The time of a state of this space, s. */
         static double time(const ompl::base::State *state)
         {
             return state->as<ompl::base::CompoundState>()->as<ompl::base::TimeStateSpace::StateType>(kTime)->position;
         }
+        /** Sets the time of a state of this space, s. */
         static void setTime(ompl::base::State *state, double t)
         {
             state->as<ompl::base::CompoundState>()->as<ompl::base::TimeStateSpace::StateType>(kTime)->position = t;

@@ -25,17 +25,22 @@ namespace twinmcs
     class StickPairStateSpace : public ompl::base::CompoundStateSpace
     {
     public:
+        ///@{
         /** Subspace indices. */
         static constexpr unsigned int kCenter = 0;
         static constexpr unsigned int kHeading = 1;
         static constexpr unsigned int kSeparation = 2;
+        ///@}
 
         /** A pair state with named accessors. */
         class StateType : public ompl::base::CompoundStateSpace::StateType
         {
         public:
+            ///@{
+            /** A coordinate of the stick centre, px. */
             double centerX() const { return as<ompl::base::RealVectorStateSpace::StateType>(kCenter)->values[0]; }
             double centerY() const { return as<ompl::base::RealVectorStateSpace::StateType>(kCenter)->values[1]; }
+            ///@}
             /** Stick centre, px. */
             Eigen::Vector2d center() const { return {centerX(), centerY()}; }
             /** Heading from robot i to robot j, rad in [-pi, pi) (the bounds of OMPL 1.5's SO2 space). */
@@ -47,6 +52,7 @@ namespace twinmcs
             /** Centre of robot j, px. */
             Eigen::Vector2d robotJ() const;
 
+            /** Sets the stick centre, px. */
             void setCenter(double x, double y)
             {
                 as<ompl::base::RealVectorStateSpace::StateType>(kCenter)->values[0] = x;
@@ -54,6 +60,7 @@ namespace twinmcs
             }
             /** Sets the heading (rad, any finite value), wrapped into [-pi, pi). */
             void setHeading(double heading);
+            /** Sets the centre distance, px. */
             void setSeparation(double separation)
             {
                 as<ompl::base::RealVectorStateSpace::StateType>(kSeparation)->values[0] = separation;
@@ -74,12 +81,16 @@ namespace twinmcs
         /** Bounds of the stick centre, px. @throws ompl::Exception unless xmin < xmax and ymin < ymax. */
         void setCenterBounds(double xmin, double ymin, double xmax, double ymax);
 
+        /** The nominal centre distance, px. */
         double length() const { return length_; }
+        /** The allowed deviation from it, px. */
         double tolerance() const { return tolerance_; }
+        /** The heading's weight in the distance, px (see the constructor). */
         double reach() const { return reach_; }
 
         /** Allocates a StateType (as OMPL's SE2StateSpace does), so that `as<StateType>()` is well defined. */
         ompl::base::State *allocState() const override;
+        /** Frees a state allocState() made. */
         void freeState(ompl::base::State *state) const override;
 
         /** Registers the stick centre (x, y) as the default projection (for KPIECE, SBL, ProjEST, ...). */
