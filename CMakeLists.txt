@@ -59,6 +59,8 @@ add_subdirectory(tools)
 if(TWINMCS_BUILD_PYTHON)
   add_subdirectory(python)
 endif()
+add_subdirectory(docs)
+add_subdirectory(schemas)
 
 include(TwinmcsInstall)
 
