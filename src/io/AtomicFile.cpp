@@ -32,6 +32,12 @@ namespace twinmcs
             }
             return true;
         }
+
+        // An error about `path`, prefixed by `who` unless that is empty.
+        ompl::Exception failure(const std::string &who, const std::string &message)
+        {
+            return who.empty() ? ompl::Exception(message) : ompl::Exception(who, message);
+        }
     }  // namespace
 
     void writeFileAtomically(const std::string &path, const std::string &bytes, const std::string &who)
@@ -40,7 +46,7 @@ namespace twinmcs
         const std::string dir = slash == std::string::npos ? "" : path.substr(0, slash + 1);
         const std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
         if (base.empty())
-            throw ompl::Exception(who, path + ": not a file name");
+            throw failure(who, path + ": not a file name");
 
         static std::atomic<unsigned> counter{0};
         std::string temp;
@@ -53,7 +59,7 @@ namespace twinmcs
                 break;
         }
         if (fd < 0)
-            throw ompl::Exception(who, path + ": cannot create a temporary file: " + std::strerror(errno));
+            throw failure(who, path + ": cannot create a temporary file: " + std::strerror(errno));
 
         const bool written = writeAll(fd, bytes) && ::fsync(fd) == 0;
         const int writeErrno = errno;
@@ -62,13 +68,13 @@ namespace twinmcs
         {
             const int error = written ? errno : writeErrno;
             ::unlink(temp.c_str());
-            throw ompl::Exception(who, path + ": cannot write: " + std::strerror(error));
+            throw failure(who, path + ": cannot write: " + std::strerror(error));
         }
         if (::rename(temp.c_str(), path.c_str()) != 0)
         {
             const int error = errno;
             ::unlink(temp.c_str());
-            throw ompl::Exception(who, path + ": cannot rename the temporary file into place: " +
+            throw failure(who, path + ": cannot rename the temporary file into place: " +
                                            std::strerror(error));
         }
     }

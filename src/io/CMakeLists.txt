@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: BSD-3-Clause
 twinmcs_add_component(io
   SOURCES InputError.cpp AtomicFile.cpp ScenarioLoader.cpp YamlDocument.cpp PolygonCheck.cpp PlanJson.cpp
-  MessageText.cpp ScenarioWriter.cpp
+  MessageText.cpp ScenarioWriter.cpp InputText.cpp
   PUBLIC_DEPS twinmcs_model
   PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json Boost::headers)
 # Boost 1.74's own Boost.Math headers include a deprecated Boost header; that is not ours to fix.

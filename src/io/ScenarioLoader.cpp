@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include <twinmcs/io/ScenarioLoader.h>
 
+#include "InputText.h"
 #include "MessageText.h"
 #include "PolygonCheck.h"
 #include "YamlDocument.h"
@@ -504,6 +505,22 @@ namespace twinmcs
         return Reader(sourceName).scenario(*root);
     }
 
+    Scenario readScenario(std::istream &in, const std::string &sourceName)
+    {
+        std::string text;
+        switch (readCapped(in, ScenarioLimits::maxBytes, text))
+        {
+            case CappedRead::Failed:
+                throw ScenarioError(sourceName, "", "cannot read: input error");
+            case CappedRead::TooLarge:
+                throw ScenarioError(sourceName, "", "file too large: more than " +
+                                                        std::to_string(ScenarioLimits::maxBytes) + " bytes");
+            case CappedRead::Whole:
+                break;
+        }
+        return parseScenario(text, sourceName);
+    }
+
     Scenario loadScenario(const std::string &path)
     {
         std::error_code ec;
@@ -512,18 +529,6 @@ namespace twinmcs
         std::ifstream in(path, std::ios::binary);
         if (!in)
             throw ScenarioError(path, "", std::string("cannot open: ") + std::strerror(errno));
-        std::string text;
-        char buffer[65536];
-        while (in && text.size() <= ScenarioLimits::maxBytes)
-        {
-            in.read(buffer, sizeof buffer);
-            text.append(buffer, static_cast<std::size_t>(in.gcount()));
-        }
-        if (in.bad())
-            throw ScenarioError(path, "", "cannot read: input error");
-        if (text.size() > ScenarioLimits::maxBytes)
-            throw ScenarioError(path, "", "file too large: more than " + std::to_string(ScenarioLimits::maxBytes) +
-                                              " bytes");
-        return parseScenario(text, path);
+        return readScenario(in, path);
     }
 }  // namespace twinmcs

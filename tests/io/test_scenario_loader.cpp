@@ -10,6 +10,7 @@
 #include <map>
 #include <random>
 #include <set>
+#include <sstream>
 #include <string>
 
 namespace fs = std::filesystem;
@@ -573,4 +574,19 @@ BOOST_AUTO_TEST_CASE(whole_file_shapes)
                "test.yaml: not a YAML text file: invalid UTF-8 byte 0xed at line 1, column 7");
     BOOST_TEST(errorFor("a: &x [*x]\n") ==
                "test.yaml: an alias refers to a node that contains it (cyclic alias) (at line 1)");
+}
+
+BOOST_AUTO_TEST_CASE(streams_are_read_under_the_name_given)
+{
+    std::istringstream good(minimal);
+    BOOST_TEST(twinmcs::readScenario(good, "<stdin>").name() == "minimal");
+    std::istringstream bad("name: minimal\nworld: {bounds: [0, 0, 10]}\n");
+    BOOST_CHECK_EXCEPTION(twinmcs::readScenario(bad, "<stdin>"), ScenarioError, [](const ScenarioError &e) {
+        return e.file() == "<stdin>" && e.keyPath() == "world.bounds" &&
+               std::string(e.what()).rfind("<stdin>: world.bounds: ", 0) == 0;
+    });
+    std::istringstream big(std::string(twinmcs::ScenarioLimits::maxBytes + 1, '#'));
+    BOOST_CHECK_EXCEPTION(twinmcs::readScenario(big, "<stdin>"), ScenarioError, [](const ScenarioError &e) {
+        return std::string(e.what()) == "<stdin>: file too large: more than 4194304 bytes";
+    });
 }

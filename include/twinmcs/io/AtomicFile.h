@@ -9,7 +9,8 @@ namespace twinmcs
      * Writes `bytes` to `path` atomically: to a new temporary file in the same directory, flushed to disk and
      * then renamed over `path`; the temporary file is removed on failure, so `path` is either unchanged or
      * holds all of `bytes`.
-     * @param who the prefix of the exception messages (the caller's name).
+     * @param who the prefix of the exception messages (e.g. "twinmcs bench"), or empty for none: the messages
+     *        then begin with `path`.
      * @throws ompl::Exception naming `path` and the system's reason if the file cannot be created, written
      *         or renamed into place.
      */

@@ -5,6 +5,7 @@
 #include <twinmcs/model/Scenario.h>
 
 #include <cstddef>
+#include <istream>
 #include <string>
 
 namespace twinmcs
@@ -39,6 +40,18 @@ namespace twinmcs
      *         not YAML, a missing required or unknown key, a wrong type, a bad value (see parseScenario()).
      */
     Scenario loadScenario(const std::string &path);
+
+    /**
+     * Reads scenario text from `in` to its end (at most ScenarioLimits::maxBytes) and parses it as
+     * parseScenario() does: for standard input, a pipe or any other stream. loadScenario() reads its file
+     * through it.
+     *
+     * @param in the input, read without seeking; @param sourceName the name messages give the input, e.g.
+     *        "<stdin>".
+     * @throws ScenarioError naming sourceName for an input error, an input larger than the cap, or anything
+     *         parseScenario() refuses.
+     */
+    Scenario readScenario(std::istream &in, const std::string &sourceName);
 
     /**
      * Parses scenario text (YAML or JSON) as FORMATS.md section 1 says.
