@@ -44,8 +44,8 @@ namespace twinmcs
         // The first difference between two plans (bit-exact on numbers), or an empty string.
         std::string difference(const Plan &a, const Plan &b)
         {
-            if (a.format != b.format || a.scenario != b.scenario || a.planner != b.planner || a.seed != b.seed ||
-                a.status != b.status || a.message != b.message)
+            if (a.format != b.format || a.version != b.version || a.scenario != b.scenario || a.planner != b.planner ||
+                a.seed != b.seed || a.status != b.status || a.message != b.message)
                 return "a header field";
             if (!sameBits(a.planningTime, b.planningTime))
                 return "planning_time";

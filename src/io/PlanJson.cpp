@@ -2,6 +2,7 @@
 #include <twinmcs/io/AtomicFile.h>
 #include <twinmcs/io/PlanJson.h>
 
+#include "InputText.h"
 #include "MessageText.h"
 
 #include <nlohmann/json.hpp>
@@ -10,6 +11,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -214,6 +216,8 @@ namespace twinmcs
                 if (plan.format != kFormat)
                     fail("format", "must be \"" + std::string(kFormat) + "\", got \"" +
                                     messageText(plan.format, kMaxQuoted) + "\"");
+                if (const auto version = root.find("twinmcs_version"); version != root.end())
+                    plan.version = string(*version, "twinmcs_version");
                 plan.scenario = string(member(root, "", "scenario"), "scenario");
                 plan.planner = string(member(root, "", "planner"), "planner");
                 plan.seed = unsignedInteger(member(root, "", "seed"), "seed");
@@ -295,6 +299,8 @@ namespace twinmcs
         // that each waypoint and each pair's metrics take one line, as in FORMATS.md.
         std::string out = "{\n";
         out += "  \"format\": " + quoted(plan.format) + ",\n";
+        if (!plan.version.empty())
+            out += "  \"twinmcs_version\": " + quoted(plan.version) + ",\n";
         out += "  \"scenario\": " + quoted(plan.scenario) + ",\n";
         out += "  \"planner\": " + quoted(plan.planner) + ",\n";
         out += "  \"seed\": " + Json(plan.seed).dump() + ",\n";
@@ -342,7 +348,7 @@ namespace twinmcs
 
     void writePlanFile(const Plan &plan, const std::string &path)
     {
-        writeFileAtomically(path, writePlanJson(plan), "writePlanFile");
+        writeFileAtomically(path, writePlanJson(plan), "");
     }
 
     Plan readPlanJson(const std::string &text, const std::string &sourceName)
@@ -353,21 +359,29 @@ namespace twinmcs
         return Reader(sourceName).plan(root);
     }
 
+    Plan readPlan(std::istream &in, const std::string &sourceName)
+    {
+        std::string text;
+        switch (readCapped(in, kMaxPlanBytes, text))
+        {
+            case CappedRead::Failed:
+                throw PlanError(sourceName, "", "cannot read: input error");
+            case CappedRead::TooLarge:
+                throw PlanError(sourceName, "", "larger than the limit of " + std::to_string(kMaxPlanBytes) + " bytes");
+            case CappedRead::Whole:
+                break;
+        }
+        return readPlanJson(text, sourceName);
+    }
+
     Plan readPlanFile(const std::string &path)
     {
+        std::error_code ec;
+        if (std::filesystem::is_directory(path, ec))
+            throw PlanError(path, "", "cannot read: it is a directory");
         std::ifstream in(path, std::ios::binary);
         if (!in)
             throw PlanError(path, "", std::string("cannot open: ") + std::strerror(errno));
-        in.seekg(0, std::ios::end);
-        const std::streamoff size = in.tellg();
-        if (size < 0)
-            throw PlanError(path, "", "cannot read its size (not a regular file?)");
-        if (static_cast<std::uint64_t>(size) > kMaxPlanBytes)
-            throw PlanError(path, "", "larger than the limit of " + std::to_string(kMaxPlanBytes) + " bytes");
-        in.seekg(0, std::ios::beg);
-        std::string text(static_cast<std::size_t>(size), '\0');
-        if (!in.read(text.data(), size))
-            throw PlanError(path, "", "cannot read the file");
-        return readPlanJson(text, path);
+        return readPlan(in, path);
     }
 }  // namespace twinmcs

@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
+#include <twinmcs/model/Version.h>
 #include <twinmcs/planners/RejectionPathLengthObjective.h>
 #include <twinmcs/planners/ScenarioPlanner.h>
 #include <twinmcs/planners/ScenarioSetup.h>
@@ -22,6 +23,7 @@ namespace twinmcs
         Plan failedPlan(const Scenario &scenario, const PlanRequest &request, PlanStatus status, std::string message)
         {
             Plan plan;
+            plan.version = version();
             plan.scenario = scenario.name();
             plan.planner = request.planner;
             plan.seed = request.seed;

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include <twinmcs/metrics/PathMetrics.h>
+#include <twinmcs/model/Version.h>
 #include <twinmcs/planners/ScenarioSetup.h>
 #include <twinmcs/state_spaces/MultiPairStateSpace.h>
 #include <twinmcs/state_spaces/SpaceTimeGoalRegion.h>
@@ -239,6 +240,7 @@ namespace twinmcs
                                  std::uint64_t seed, double planningTime) const
     {
         Plan plan;
+        plan.version = version();
         plan.scenario = scenario_.name();
         plan.planner = planner;
         plan.seed = seed;

@@ -10,7 +10,10 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <sstream>
 #include <string>
+#include <sys/stat.h>
+#include <thread>
 
 using namespace twinmcs;
 
@@ -40,6 +43,7 @@ namespace
     Plan awkwardPlan()
     {
         Plan plan;
+        plan.version = "0.1.0";
         plan.scenario = "round-trip.v2";
         plan.planner = "rrtconnect";
         plan.seed = std::numeric_limits<std::uint64_t>::max();
@@ -60,6 +64,7 @@ namespace
     void checkSame(const Plan &a, const Plan &b)
     {
         BOOST_CHECK_EQUAL(a.format, b.format);
+        BOOST_CHECK_EQUAL(a.version, b.version);
         BOOST_CHECK_EQUAL(a.scenario, b.scenario);
         BOOST_CHECK_EQUAL(a.planner, b.planner);
         BOOST_CHECK_EQUAL(a.seed, b.seed);
@@ -145,6 +150,8 @@ BOOST_AUTO_TEST_CASE(formats_example_reads)
     BOOST_CHECK(plan.status == PlanStatus::Exact);
     BOOST_CHECK_EQUAL(plan.planningTime, 0.0421);
     BOOST_CHECK(plan.message.empty());
+    // Written before twinmcs_version existed: no version, and still a plan.
+    BOOST_CHECK(plan.version.empty());
     BOOST_REQUIRE_EQUAL(plan.pairs.size(), 1u);
     BOOST_CHECK_EQUAL(plan.pairs[0].name, "pair1");
     BOOST_REQUIRE_EQUAL(plan.pairs[0].waypoints.size(), 2u);
@@ -344,4 +351,57 @@ BOOST_AUTO_TEST_CASE(unreadable_files_are_refused)
     std::ofstream(bad) << "{\"format\": \"twinmcs-plan/1\"}";
     BOOST_CHECK_EXCEPTION(readPlanFile(bad), PlanError,
                           [&](const PlanError &e) { return e.file() == bad && e.keyPath() == "scenario"; });
+}
+
+BOOST_AUTO_TEST_CASE(streams_and_pipes_are_read_under_their_names)
+{
+    std::istringstream good(kFormatsExample);
+    BOOST_CHECK_EQUAL(readPlan(good, "<stdin>").scenario, "paper-static-10");
+    std::istringstream bad(exampleWith("\"seed\": 7", "\"seed\": -7"));
+    BOOST_CHECK_EXCEPTION(readPlan(bad, "<stdin>"), PlanError, [](const PlanError &e) {
+        return std::string(e.what()) == "<stdin>: seed: must be a non-negative integer, got -7";
+    });
+    std::istringstream huge(std::string(kMaxPlanBytes + 1, ' '));
+    BOOST_CHECK_EXCEPTION(readPlan(huge, "<stdin>"), PlanError, [](const PlanError &e) {
+        return std::string(e.what()) == "<stdin>: larger than the limit of 67108864 bytes";
+    });
+
+    // A FIFO (what a shell's <(...) gives) has no size to ask for: it is read to its end.
+    const TempDir dir;
+    const std::string fifo = (dir.path / "plan.fifo").string();
+    BOOST_REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+    std::thread writer([&] { std::ofstream(fifo) << kFormatsExample; });
+    const Plan plan = readPlanFile(fifo);
+    writer.join();
+    BOOST_CHECK_EQUAL(plan.scenario, "paper-static-10");
+
+    BOOST_CHECK_EXCEPTION(readPlanFile(dir.path.string()), PlanError, [&](const PlanError &e) {
+        return std::string(e.what()) == dir.path.string() + ": cannot read: it is a directory";
+    });
+}
+
+BOOST_AUTO_TEST_CASE(write_errors_name_the_file_not_the_function)
+{
+    const TempDir dir;
+    const std::string path = (dir.path / "missing" / "plan.json").string();
+    BOOST_CHECK_EXCEPTION(writePlanFile(awkwardPlan(), path), ompl::Exception, [&](const ompl::Exception &e) {
+        return std::string(e.what()) == path + ": cannot create a temporary file: No such file or directory";
+    });
+}
+
+BOOST_AUTO_TEST_CASE(twinmcs_version_is_optional_and_a_string)
+{
+    const std::string versioned = exampleWith("\"scenario\"", "\"twinmcs_version\": \"0.1.0\",\n  \"scenario\"");
+    const Plan plan = readPlanJson(versioned, "versioned.json");
+    BOOST_CHECK_EQUAL(plan.version, "0.1.0");
+    // Written right after format, and only when known.
+    const std::string text = writePlanJson(plan);
+    BOOST_CHECK(text.find("\"format\": \"twinmcs-plan/1\",\n  \"twinmcs_version\": \"0.1.0\",\n") !=
+                std::string::npos);
+    BOOST_CHECK(writePlanJson(readPlanJson(kFormatsExample, "example.json")).find("twinmcs_version") ==
+                std::string::npos);
+    checkRefused(exampleWith("\"scenario\"", "\"twinmcs_version\": 1,\n  \"scenario\""), "twinmcs_version",
+                 "must be a string, got number");
+    checkRefused(exampleWith("\"scenario\"", "\"twinmcs_version\": null,\n  \"scenario\""), "twinmcs_version",
+                 "must be a string, got null");
 }

@@ -41,6 +41,11 @@ namespace twinmcs
     struct Plan
     {
         std::string format{"twinmcs-plan/1"};
+        /**
+         * The version of twinmcs that made the plan, "MAJOR.MINOR.PATCH" (the optional top-level key
+         * `twinmcs_version`); empty when unknown, e.g. for a file written before the key existed.
+         */
+        std::string version;
         std::string scenario;
         std::string planner;
         std::uint64_t seed{0};

@@ -80,7 +80,8 @@ namespace twinmcs
         /**
          * The plan of a solution path: this scenario's name, `planner`, `seed`, status exact if the path's
          * last state reaches the goal (reachesGoal()) and approximate otherwise, the timed waypoints of
-         * toPlanPairs(), the metrics of addMetrics(), and `planningTime` (s).
+         * toPlanPairs(), the metrics of addMetrics(), `planningTime` (s), and this library's version()
+         * as Plan::version.
          */
         Plan makePlan(const ompl::geometric::PathGeometric &path, const std::string &planner, std::uint64_t seed,
                       double planningTime) const;
