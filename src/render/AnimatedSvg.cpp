@@ -21,7 +21,6 @@ namespace twinmcs
         using detail::ImageFrame;
         using detail::Rgb;
 
-        const std::string kWho = "renderAnimatedSvg";
         // The shortest animation played, s: SMIL clock values have no exponent, and 6 decimals are printed.
         constexpr double kMinPlayDuration = 1e-3;
 
@@ -265,26 +264,25 @@ namespace twinmcs
         void checkOptions(const AnimationOptions &options)
         {
             if (!(std::isfinite(options.scale) && options.scale > 0.0))
-                throw ompl::Exception(kWho, "scale must be finite and positive, got " +
-                                                detail::formatNumber("%g", options.scale));
+                throw ompl::Exception("the animation scale must be finite and positive, got " +
+                                      detail::formatNumber("%g", options.scale));
             if (!(options.fps > 0.0 && options.fps <= kMaxAnimationFps))
-                throw ompl::Exception(kWho, "fps must be in (0, " + detail::formatNumber("%g", kMaxAnimationFps) +
-                                                "], got " + detail::formatNumber("%g", options.fps));
+                throw ompl::Exception("the animation fps must be in (0, " +
+                                      detail::formatNumber("%g", kMaxAnimationFps) + "], got " +
+                                      detail::formatNumber("%g", options.fps));
             if (!(options.speed > 0.0 && options.speed <= kMaxAnimationSpeed))
-                throw ompl::Exception(kWho, "speed must be in (0, " +
-                                                detail::formatNumber("%g", kMaxAnimationSpeed) + "], got " +
-                                                detail::formatNumber("%g", options.speed));
+                throw ompl::Exception("the animation speed must be in (0, " +
+                                      detail::formatNumber("%g", kMaxAnimationSpeed) + "], got " +
+                                      detail::formatNumber("%g", options.speed));
         }
     }  // namespace
 
-    void renderAnimatedSvg(const Scenario &scenario, const Plan &plan, const std::string &path,
-                           const AnimationOptions &options)
+    std::string animatedSvg(const Scenario &scenario, const Plan &plan, const AnimationOptions &options,
+                            const std::string &what)
     {
-        if (detail::imageFormatOf(path, kWho) != detail::ImageFormat::Svg)
-            throw ompl::Exception(kWho, path + ": an animation is an SVG file; the path must end in \".svg\"");
         checkOptions(options);
-        const int width = detail::imageSide(scenario.bounds().width(), options.scale, "width", kWho);
-        const int height = detail::imageSide(scenario.bounds().height(), options.scale, "height", kWho);
+        const int width = detail::imageSide(scenario.bounds().width(), options.scale, "width");
+        const int height = detail::imageSide(scenario.bounds().height(), options.scale, "height");
         const std::vector<detail::PlannedPair> planned = detail::plannedPairs(scenario, &plan);
         const ImageFrame frame(scenario.bounds(), options.scale);
         const Timeline timeline(detail::displayDuration(planned), options.fps, options.speed);
@@ -292,8 +290,7 @@ namespace twinmcs
         RenderOptions still;
         still.scale = options.scale;
         const auto layer = [&](detail::PictureLayer which) {
-            return detail::drawPicture(scenario, &plan, still, width, height, detail::ImageFormat::Svg, which, path,
-                                       kWho);
+            return detail::drawPicture(scenario, &plan, still, width, height, ImageFormat::Svg, which, what);
         };
         const detail::Picture ground = layer(detail::PictureLayer::Ground);
         const detail::Picture marks = layer(detail::PictureLayer::Marks);
@@ -320,6 +317,14 @@ namespace twinmcs
         if (legend.clock)
             svg += clock(*legend.clock, timeline);
         svg += "</svg>\n";
-        writeFileAtomically(path, svg, kWho);
+        return svg;
+    }
+
+    void renderAnimatedSvg(const Scenario &scenario, const Plan &plan, const std::string &path,
+                           const AnimationOptions &options)
+    {
+        if (detail::imageFormatOf(path) != ImageFormat::Svg)
+            throw ompl::Exception(path + ": an animation is an SVG file; the path must end in \".svg\"");
+        writeFileAtomically(path, animatedSvg(scenario, plan, options, path), "");
     }
 }  // namespace twinmcs

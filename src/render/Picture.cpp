@@ -722,16 +722,15 @@ namespace twinmcs::detail
             return drawLegend(canvas, legendLines(scenario, plan, options, ""), landmarks(scenario, planned, options));
         }
 
-        void checkStatus(cairo_status_t status, const std::string &path, const std::string &who)
+        void checkStatus(cairo_status_t status, const std::string &what)
         {
             if (status != CAIRO_STATUS_SUCCESS)
-                throw ompl::Exception(who, path + ": cannot draw: " + cairo_status_to_string(status));
+                throw ompl::Exception(what + ": cannot draw: " + cairo_status_to_string(status));
         }
     }  // namespace
 
     Picture drawPicture(const Scenario &scenario, const Plan *plan, const RenderOptions &options, int width,
-                        int height, ImageFormat format, PictureLayer layer, const std::string &path,
-                        const std::string &who)
+                        int height, ImageFormat format, PictureLayer layer, const std::string &what)
     {
         const ImageFrame frame(scenario.bounds(), options.scale);
         Picture picture;
@@ -740,26 +739,26 @@ namespace twinmcs::detail
             SurfacePtr surface(cairo_image_surface_create(
                 layer == PictureLayer::Whole || layer == PictureLayer::Ground ? CAIRO_FORMAT_RGB24 : CAIRO_FORMAT_ARGB32,
                 width, height));
-            checkStatus(cairo_surface_status(surface.get()), path, who);
+            checkStatus(cairo_surface_status(surface.get()), what);
             {
                 CairoPtr cr(cairo_create(surface.get()));
                 picture.clock = draw(Canvas(cr.get(), frame, width, height), scenario, plan, options, layer);
-                checkStatus(cairo_status(cr.get()), path, who);
+                checkStatus(cairo_status(cr.get()), what);
             }
-            checkStatus(cairo_surface_write_to_png_stream(surface.get(), appendBytes, &picture.bytes), path, who);
+            checkStatus(cairo_surface_write_to_png_stream(surface.get(), appendBytes, &picture.bytes), what);
         }
         else
         {
             SurfacePtr surface(cairo_svg_surface_create_for_stream(appendBytes, &picture.bytes, width, height));
-            checkStatus(cairo_surface_status(surface.get()), path, who);
+            checkStatus(cairo_surface_status(surface.get()), what);
             cairo_svg_surface_set_document_unit(surface.get(), CAIRO_SVG_UNIT_PX);
             {
                 CairoPtr cr(cairo_create(surface.get()));
                 picture.clock = draw(Canvas(cr.get(), frame, width, height), scenario, plan, options, layer);
-                checkStatus(cairo_status(cr.get()), path, who);
+                checkStatus(cairo_status(cr.get()), what);
             }
             cairo_surface_finish(surface.get());
-            checkStatus(cairo_surface_status(surface.get()), path, who);
+            checkStatus(cairo_surface_status(surface.get()), what);
         }
         return picture;
     }

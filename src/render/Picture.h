@@ -52,9 +52,9 @@ namespace twinmcs::detail
      * Draws `layer` of the picture of `scenario` and `plan` (may be null) as a PNG or SVG file's bytes.
      * `options` must have been checked (finite positive scale, finite time); `width` and `height` are the
      * image size, px (imageSide()).
-     * @throws ompl::Exception(who, ...) naming `path` if cairo fails; ModelError as plannedPairs().
+     * @throws ompl::Exception "<what>: cannot draw: <cairo's reason>" if cairo fails, `what` naming the output
+     *         (a file name); ModelError as plannedPairs().
      */
     Picture drawPicture(const Scenario &scenario, const Plan *plan, const RenderOptions &options, int width,
-                        int height, ImageFormat format, PictureLayer layer, const std::string &path,
-                        const std::string &who);
+                        int height, ImageFormat format, PictureLayer layer, const std::string &what);
 }  // namespace twinmcs::detail

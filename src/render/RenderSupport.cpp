@@ -66,13 +66,13 @@ namespace twinmcs::detail
         return text;
     }
 
-    ImageFormat imageFormatOf(const std::string &path, const std::string &who)
+    ImageFormat imageFormatOf(const std::string &path)
     {
         const std::size_t slash = path.rfind('/');
         const std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
         const std::size_t dot = base.rfind('.');
         if (dot == std::string::npos)
-            throw ompl::Exception(who, path + ": the file name has no ending; use \".png\" or \".svg\"");
+            throw ompl::Exception(path + ": the file name has no ending; use \".png\" or \".svg\"");
         const std::string ending = base.substr(dot);
         std::string lower = ending;
         std::transform(lower.begin(), lower.end(), lower.begin(),
@@ -81,16 +81,15 @@ namespace twinmcs::detail
             return ImageFormat::Png;
         if (lower == ".svg")
             return ImageFormat::Svg;
-        throw ompl::Exception(who, path + ": unsupported ending \"" + ending + "\"; use \".png\" or \".svg\"");
+        throw ompl::Exception(path + ": unsupported ending \"" + ending + "\"; use \".png\" or \".svg\"");
     }
 
-    int imageSide(double worldLength, double scale, const char *what, const std::string &who)
+    int imageSide(double worldLength, double scale, const char *what)
     {
         const double side = std::round(worldLength * scale);
         if (!(side >= 1.0 && side <= kMaxImageSide))
-            throw ompl::Exception(who, std::string("the image ") + what + " would be " + formatNumber("%.0f", side) +
-                                           " px; it must be 1 to " + std::to_string(kMaxImageSide) +
-                                           " (lower --scale)");
+            throw ompl::Exception(std::string("the image ") + what + " would be " + formatNumber("%.0f", side) +
+                                  " px; it must be 1 to " + std::to_string(kMaxImageSide) + " (change the scale)");
         return static_cast<int>(side);
     }
 }  // namespace twinmcs::detail

@@ -8,6 +8,7 @@
 #include <twinmcs/model/Scenario.h>
 #include <twinmcs/model/Vec2.h>
 #include <twinmcs/model/WorldBounds.h>
+#include <twinmcs/render/ImageFormat.h>
 #include <twinmcs/render/Palette.h>
 
 #include <boost/math/constants/constants.hpp>
@@ -123,22 +124,18 @@ namespace twinmcs::detail
     /** `value` printed with the printf `format` (one double conversion). */
     std::string formatNumber(const char *format, double value);
 
-    /** The image formats written. */
-    enum class ImageFormat
-    {
-        Png,
-        Svg
-    };
+    using ImageFormat = twinmcs::ImageFormat;
 
     /**
      * The format of `path` by its ending, in any letter case.
-     * @throws ompl::Exception(who, ...) naming the ending if it is neither ".png" nor ".svg", or if there is none.
+     * @throws ompl::Exception naming `path` and its ending if that is neither ".png" nor ".svg", or if there is
+     *         none.
      */
-    ImageFormat imageFormatOf(const std::string &path, const std::string &who);
+    ImageFormat imageFormatOf(const std::string &path);
 
     /**
      * round(worldLength * scale), the image side in px.
-     * @throws ompl::Exception(who, ...) unless it is 1 to kMaxImageSide; `what` names the side in the message.
+     * @throws ompl::Exception unless it is 1 to kMaxImageSide; `what` names the side in the message.
      */
-    int imageSide(double worldLength, double scale, const char *what, const std::string &who);
+    int imageSide(double worldLength, double scale, const char *what);
 }  // namespace twinmcs::detail

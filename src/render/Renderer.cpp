@@ -16,13 +16,13 @@ namespace twinmcs
 {
     namespace
     {
-        void checkOptions(const RenderOptions &options, const std::string &who)
+        void checkOptions(const RenderOptions &options)
         {
             if (!(std::isfinite(options.scale) && options.scale > 0.0))
-                throw ompl::Exception(who, "scale must be finite and positive, got " +
-                                               detail::formatNumber("%g", options.scale));
+                throw ompl::Exception("the render scale must be finite and positive, got " +
+                                      detail::formatNumber("%g", options.scale));
             if (!std::isfinite(options.time))
-                throw ompl::Exception(who, "time must be finite, got " + detail::formatNumber("%g", options.time));
+                throw ompl::Exception("the render time must be finite, got " + detail::formatNumber("%g", options.time));
         }
 
         // `path` with "-NNNN" inserted before its ending (which imageFormatOf() has found).
@@ -34,34 +34,37 @@ namespace twinmcs
         }
     }  // namespace
 
+    std::string drawScenario(const Scenario &scenario, const Plan *plan, ImageFormat format,
+                             const RenderOptions &options, const std::string &what)
+    {
+        checkOptions(options);
+        const int width = detail::imageSide(scenario.bounds().width(), options.scale, "width");
+        const int height = detail::imageSide(scenario.bounds().height(), options.scale, "height");
+        return detail::drawPicture(scenario, plan, options, width, height, format, detail::PictureLayer::Whole, what)
+            .bytes;
+    }
+
     void renderScenario(const Scenario &scenario, const Plan *plan, const std::string &path,
                         const RenderOptions &options)
     {
-        const std::string who = "renderScenario";
-        const detail::ImageFormat format = detail::imageFormatOf(path, who);
-        checkOptions(options, who);
-        const int width = detail::imageSide(scenario.bounds().width(), options.scale, "width", who);
-        const int height = detail::imageSide(scenario.bounds().height(), options.scale, "height", who);
-        const detail::Picture picture = detail::drawPicture(scenario, plan, options, width, height, format,
-                                                            detail::PictureLayer::Whole, path, who);
-        writeFileAtomically(path, picture.bytes, who);
+        const ImageFormat format = detail::imageFormatOf(path);
+        writeFileAtomically(path, drawScenario(scenario, plan, format, options, path), "");
     }
 
     std::vector<std::string> renderFrames(const Scenario &scenario, const Plan &plan, const std::string &path,
                                           int count, const RenderOptions &options)
     {
-        const std::string who = "renderFrames";
-        if (detail::imageFormatOf(path, who) != detail::ImageFormat::Png)
-            throw ompl::Exception(who, path + ": frames are PNG pictures; the path must end in \".png\"");
+        if (detail::imageFormatOf(path) != ImageFormat::Png)
+            throw ompl::Exception(path + ": frames are PNG pictures; the path must end in \".png\"");
         if (count < 1 || count > kMaxFrames)
-            throw ompl::Exception(who, "the frame count must be 1 to " + std::to_string(kMaxFrames) + ", got " +
-                                           std::to_string(count));
-        checkOptions(options, who);
+            throw ompl::Exception("the frame count must be 1 to " + std::to_string(kMaxFrames) + ", got " +
+                                  std::to_string(count));
+        checkOptions(options);
         if (options.time >= 0.0)
-            throw ompl::Exception(who, "every frame has its own time; options.time must be negative, got " +
-                                           detail::formatNumber("%g", options.time));
-        const int width = detail::imageSide(scenario.bounds().width(), options.scale, "width", who);
-        const int height = detail::imageSide(scenario.bounds().height(), options.scale, "height", who);
+            throw ompl::Exception("every frame has its own time; the render time must be negative, got " +
+                                  detail::formatNumber("%g", options.time));
+        const int width = detail::imageSide(scenario.bounds().width(), options.scale, "width");
+        const int height = detail::imageSide(scenario.bounds().height(), options.scale, "height");
         const double duration = detail::displayDuration(detail::plannedPairs(scenario, &plan));
 
         std::vector<std::string> written;
@@ -72,10 +75,9 @@ namespace twinmcs
                 RenderOptions frameOptions = options;
                 frameOptions.time = count == 1 ? 0.0 : duration * k / (count - 1);
                 const std::string file = framePath(path, k);
-                const detail::Picture picture =
-                    detail::drawPicture(scenario, &plan, frameOptions, width, height, detail::ImageFormat::Png,
-                                        detail::PictureLayer::Whole, file, who);
-                writeFileAtomically(file, picture.bytes, who);
+                const detail::Picture picture = detail::drawPicture(scenario, &plan, frameOptions, width, height,
+                                                                    ImageFormat::Png, detail::PictureLayer::Whole, file);
+                writeFileAtomically(file, picture.bytes, "");
                 written.push_back(file);
             }
         }

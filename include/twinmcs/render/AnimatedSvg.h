@@ -72,4 +72,15 @@ namespace twinmcs
      */
     void renderAnimatedSvg(const Scenario &scenario, const Plan &plan, const std::string &path,
                            const AnimationOptions &options = {});
+
+    /**
+     * The text of the SVG file renderAnimatedSvg() writes, without writing anything: for an animation sent
+     * elsewhere than to a file (standard output).
+     *
+     * @param what names the output in messages (e.g. "<stdout>").
+     * @throws ompl::Exception if options are out of range (naming the option and the value) or cairo cannot
+     *         draw; ModelError as renderAnimatedSvg().
+     */
+    std::string animatedSvg(const Scenario &scenario, const Plan &plan, const AnimationOptions &options,
+                            const std::string &what);
 }  // namespace twinmcs

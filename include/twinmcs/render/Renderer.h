@@ -3,6 +3,7 @@
 
 #include <twinmcs/model/Plan.h>
 #include <twinmcs/model/Scenario.h>
+#include <twinmcs/render/ImageFormat.h>
 
 #include <string>
 #include <vector>
@@ -52,12 +53,23 @@ namespace twinmcs
      * `path`, so that nothing partial is left behind on error.
      *
      * @param plan may be null (then only the scenario is drawn).
-     * @throws ompl::Exception if `path` does not end in ".png" or ".svg" (the message names the ending),
-     *         if options are out of range, or if the file cannot be written; ModelError if a plan pair has
+     * @throws ompl::Exception if `path` does not end in ".png" or ".svg" (the message names `path` and the
+     *         ending), if options are out of range, or if the file cannot be written (the message begins with
+     *         `path`); ModelError if a plan pair has
      *         no waypoints, a non-finite value, or times that do not strictly increase.
      */
     void renderScenario(const Scenario &scenario, const Plan *plan, const std::string &path,
                         const RenderOptions &options = {});
+
+    /**
+     * The bytes of the image file renderScenario() writes, in `format`, without writing anything: for an image
+     * sent elsewhere than to a file (standard output).
+     *
+     * @param plan may be null; @param what names the output in messages (e.g. "<stdout>").
+     * @throws ompl::Exception if options are out of range or cairo cannot draw; ModelError as renderScenario().
+     */
+    std::string drawScenario(const Scenario &scenario, const Plan *plan, ImageFormat format,
+                             const RenderOptions &options, const std::string &what);
 
     /** The most frames renderFrames() writes in one call. */
     constexpr int kMaxFrames = 10000;
