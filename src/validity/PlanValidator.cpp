@@ -55,6 +55,16 @@ namespace twinmcs
             return "\"" + text + "\"";
         }
 
+        // How far the last waypoint of a pair is from the goal `spec`, or nothing if it is within `tolerance`.
+        std::optional<GoalMiss> endMiss(const PairSpec &spec, const Waypoint &last, double tolerance)
+        {
+            const Vec2 endI(last[1], last[2]), endJ(last[3], last[4]);
+            GoalMiss miss{spec.name(), (endI - spec.goal().i).norm(), (endJ - spec.goal().j).norm()};
+            if (miss.distance() > tolerance + kRoundingSlack)
+                return miss;
+            return std::nullopt;
+        }
+
         /** An axis-aligned box in the plane, px. */
         struct Box2
         {
@@ -692,14 +702,10 @@ namespace twinmcs
                 }
             }
             if (plan.status == PlanStatus::Exact)
-            {
-                const Vec2 endI(w.back()[1], w.back()[2]), endJ(w.back()[3], w.back()[4]);
-                const double missI = (endI - spec->goal().i).norm(), missJ = (endJ - spec->goal().j).norm();
-                if (std::max(missI, missJ) > scenario_.goalTolerance() + kRoundingSlack)
-                    report(w.back()[0], name, name + " ends with its robots " + num(missI) + " and " + num(missJ) +
-                                                  " px from their goals, more than goal_tolerance " +
+                if (const auto miss = endMiss(*spec, w.back(), scenario_.goalTolerance()))
+                    report(w.back()[0], name, name + " ends with its robots " + num(miss->robotI) + " and " +
+                                                  num(miss->robotJ) + " px from their goals, more than goal_tolerance " +
                                                   num(scenario_.goalTolerance()) + ", but the status is exact");
-            }
             if (separationKept)
                 tracks.push_back(std::move(track));
         }
@@ -716,5 +722,20 @@ namespace twinmcs
         std::stable_sort(found.begin(), found.end(),
                          [](const Violation &a, const Violation &b) { return a.time < b.time; });
         return found;
+    }
+
+    std::vector<GoalMiss> PlanValidator::goalMisses(const Plan &plan) const
+    {
+        std::vector<GoalMiss> misses;
+        for (const PlanPair &pair : plan.pairs)
+        {
+            const auto spec = std::find_if(scenario_.pairs().begin(), scenario_.pairs().end(),
+                                           [&](const PairSpec &s) { return s.name() == pair.name; });
+            if (spec == scenario_.pairs().end() || pair.waypoints.empty())
+                continue;
+            if (const auto miss = endMiss(*spec, pair.waypoints.back(), scenario_.goalTolerance()))
+                misses.push_back(*miss);
+        }
+        return misses;
     }
 }  // namespace twinmcs

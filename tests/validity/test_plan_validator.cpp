@@ -449,3 +449,34 @@ BOOST_AUTO_TEST_CASE(a_plan_read_from_json_validates)
     const auto violations = check(worldFor({pair}), read);
     BOOST_CHECK_MESSAGE(violations.empty(), describe(violations));
 }
+
+BOOST_AUTO_TEST_CASE(goal_misses_tell_how_far_each_pair_ends_from_its_goal)
+{
+    const PlanPair pair = crossing();
+    const Scenario scenario = worldFor({pair});
+    const PlanValidator validator(scenario);
+    // A pair at its goal misses nothing, whatever the status.
+    BOOST_TEST(validator.goalMisses(planOf({pair})).empty());
+    BOOST_TEST(validator.goalMisses(planOf({pair}, PlanStatus::Approximate)).empty());
+
+    // Half-way: both robots end the same distance from their goals.
+    const Waypoint goal = pair.waypoints.back();
+    const Vec2 goalCenter(0.5 * (goal[1] + goal[3]), 0.5 * (goal[2] + goal[4]));
+    const PlanPair shifted{"pair1", {pair.waypoints.front(), at(5.0, goalCenter - Vec2(41.25, 0.0))}};
+    const std::vector<GoalMiss> misses = validator.goalMisses(planOf({shifted}, PlanStatus::Approximate));
+    BOOST_TEST_REQUIRE(misses.size() == 1u);
+    BOOST_TEST(misses[0].pair == "pair1");
+    BOOST_TEST(std::abs(misses[0].distance() - 41.25) <= 1e-9);
+    BOOST_TEST(std::abs(misses[0].robotI - misses[0].robotJ) <= 1e-9);
+
+    // Within goal_tolerance (2 px) is at the goal; just beyond it is not.
+    const PlanPair near{"pair1", {pair.waypoints.front(), at(5.0, goalCenter - Vec2(1.999, 0.0))}};
+    BOOST_TEST(validator.goalMisses(planOf({near})).empty());
+    const PlanPair beyond{"pair1", {pair.waypoints.front(), at(5.0, goalCenter - Vec2(2.001, 0.0))}};
+    BOOST_TEST(validator.goalMisses(planOf({beyond})).size() == 1u);
+
+    // Pairs the scenario does not have are left to validate().
+    PlanPair stranger = shifted;
+    stranger.name = "pair9";
+    BOOST_TEST(validator.goalMisses(planOf({stranger})).empty());
+}

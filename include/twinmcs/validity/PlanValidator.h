@@ -25,6 +25,21 @@ namespace twinmcs
         std::string what;
     };
 
+    /** Where a plan pair ends against its goal (PlanValidator::goalMisses()). */
+    struct GoalMiss
+    {
+        /** The pair's name. */
+        std::string pair;
+        /** How far robot i's and robot j's last centres are from their goal centres, px. */
+        double robotI{0.0};
+        double robotJ{0.0};
+        /** The larger of the two, px: what goal_tolerance bounds. */
+        double distance() const
+        {
+            return robotI > robotJ ? robotI : robotJ;
+        }
+    };
+
     /**
      * An independent check of a plan against its scenario (FORMATS.md section 2) at every instant, not only
      * at waypoints, for `twinmcs validate`.
@@ -102,6 +117,15 @@ namespace twinmcs
          * invalid_start, invalid_goal, timeout or error and no pairs has only its format checked.
          */
         std::vector<Violation> validate(const Plan &plan) const;
+
+        /**
+         * The pairs of `plan` that do not end at their goal, in plan order: those whose last waypoint has a
+         * robot centre farther than goal_tolerance (with 1e-9 px of rounding slack) from its goal, the test
+         * validate() applies to exact plans. Whatever the status: for an approximate plan this tells how far
+         * each pair is from arriving. Pairs that the scenario does not have, and pairs without waypoints, are
+         * left out (validate() reports them).
+         */
+        std::vector<GoalMiss> goalMisses(const Plan &plan) const;
 
     private:
         struct ObstacleGeometry;
