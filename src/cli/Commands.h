@@ -22,7 +22,7 @@ namespace twinmcs
     int runValidateCommand(const std::vector<std::string> &args);
     /** `twinmcs planners`. */
     int runPlannersCommand(const std::vector<std::string> &args);
-    /** `twinmcs render SCENARIO [--plan PLAN.json] --out FILE [--scale S]`. */
+    /** `twinmcs render SCENARIO [--plan PLAN.json] --out FILE [--format png|svg] [options]`. */
     int runRenderCommand(const std::vector<std::string> &args);
     /** `twinmcs bench --scenarios FILE... --planners NAME,NAME... [options] --out DIR`. */
     int runBenchCommand(const std::vector<std::string> &args);

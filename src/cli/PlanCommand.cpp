@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
+#include "CommandIo.h"
 #include "CommandLine.h"
 #include "Commands.h"
 
 #include <twinmcs/io/PlanJson.h>
 #include <twinmcs/io/ScenarioError.h>
-#include <twinmcs/io/ScenarioLoader.h>
 #include <twinmcs/planners/ScenarioPlanner.h>
 
 #include <ompl/util/Console.h>
@@ -12,7 +12,9 @@
 
 #include <boost/program_options.hpp>
 
+#include <cmath>
 #include <iostream>
+#include <sstream>
 
 namespace twinmcs
 {
@@ -37,31 +39,47 @@ namespace twinmcs
             }
             return kExitFailure;
         }
+
+        std::string text(double value)
+        {
+            std::ostringstream out;
+            out << value;
+            return out.str();
+        }
     }  // namespace
 
     int runPlanCommand(const std::vector<std::string> &args)
     {
-        po::options_description options("twinmcs plan SCENARIO --planner NAME [options]");
-        std::string scenarioPath, plannerName, outPath;
+        CommandLine line("twinmcs plan SCENARIO --planner NAME [options]",
+                         "Plans every pair of SCENARIO with planner NAME and writes the plan file (JSON).\n"
+                         "Exit status: 0 exact, 3 approximate or timeout, 4 invalid start or goal, 2 bad command\n"
+                         "line or scenario, 1 any other failure.");
+        std::string scenarioPath, plannerName, outPath, seed, iterations;
         std::vector<std::string> params;
         PlanRequest request;
-        options.add_options()("help,h", "show this help")(
-            "planner", po::value(&plannerName)->required(), "planner name (see 'twinmcs planners')")(
-            "seed", po::value(&request.seed)->default_value(1), "random seed: the same seed gives the same plan")(
-            "time-limit", po::value(&request.timeLimit)->default_value(10.0), "bound on planning, s")(
-            "out", po::value(&outPath), "plan file to write (standard output without it)")(
-            "param", po::value(&params)->composing(), "KEY=VALUE: set a declared planner parameter (repeatable)")(
+        line.operand("SCENARIO", scenarioPath, "scenario file (YAML or JSON); - reads standard input");
+        line.options()("planner", po::value(&plannerName)->required()->value_name("NAME"),
+                       "planner name, in any letter case (see 'twinmcs planners')")(
+            "seed", po::value(&seed)->default_value("1")->value_name("N"),
+            "random seed, 0 to 2^63-1: the same seed gives the same plan")(
+            "time-limit", po::value(&request.timeLimit)->default_value(10.0)->value_name("S"),
+            "bound on planning, s")(
+            "out", po::value(&outPath)->value_name("PLAN.json"),
+            "plan file to write; - or no --out: standard output")(
+            "param", po::value(&params)->composing()->value_name("KEY=VALUE"),
+            "set a declared planner parameter (repeatable)")(
             "no-simplify", "do not simplify the path of non-optimising planners")(
-            "iterations", po::value(&request.maxIterations)->default_value(0),
+            "iterations", po::value(&iterations)->default_value("0")->value_name("N"),
             "also stop after N planner iterations (0: no such bound); makes anytime planners reproducible")(
             "verbose", "show OMPL's informational messages");
-        po::variables_map vm;
         try
         {
-            if (!parseScenarioCommand(args, options, scenarioPath, vm))
+            if (!line.parse(args))
                 return kExitOk;
-            if (!(request.timeLimit > 0.0))
-                throw po::error("--time-limit must be positive, got " + std::to_string(request.timeLimit));
+            request.seed = nonNegativeInteger("seed", seed);
+            request.maxIterations = nonNegativeInteger("iterations", iterations);
+            if (!(std::isfinite(request.timeLimit) && request.timeLimit > 0.0))
+                throw po::error("--time-limit must be positive, got " + text(request.timeLimit));
             for (const std::string &p : params)
             {
                 const auto eq = p.find('=');
@@ -69,6 +87,8 @@ namespace twinmcs
                     throw po::error("--param needs KEY=VALUE, got '" + p + "'");
                 request.params.emplace_back(p.substr(0, eq), p.substr(eq + 1));
             }
+            if (line.given("out") && outPath != kStandardStream)
+                checkOutputPath("out", outPath);
         }
         catch (const po::error &e)
         {
@@ -76,13 +96,13 @@ namespace twinmcs
             return kExitUsage;
         }
         request.planner = plannerName;
-        request.simplify = vm.count("no-simplify") == 0;
-        ompl::msg::setLogLevel(vm.count("verbose") ? ompl::msg::LOG_INFO : ompl::msg::LOG_WARN);
+        request.simplify = line.values().count("no-simplify") == 0;
+        ompl::msg::setLogLevel(line.values().count("verbose") ? ompl::msg::LOG_INFO : ompl::msg::LOG_WARN);
 
         Plan plan;
         try
         {
-            const Scenario scenario = loadScenario(scenarioPath);
+            const Scenario scenario = readScenarioInput(scenarioPath);
             plan = planScenario(scenario, request);
         }
         catch (const ScenarioError &e)
@@ -98,8 +118,11 @@ namespace twinmcs
         }
         try
         {
-            if (outPath.empty())
-                std::cout << writePlanJson(plan) << "\n";
+            if (outPath.empty() || outPath == kStandardStream)
+            {
+                if (!writeStandardOutput(writePlanJson(plan) + "\n"))
+                    throw ompl::Exception(std::string(kStdoutName) + ": cannot write");
+            }
             else
                 writePlanFile(plan, outPath);
         }

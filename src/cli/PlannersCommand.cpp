@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
+#include "CommandLine.h"
 #include "Commands.h"
 
 #include <twinmcs/planners/PlannerRegistry.h>
@@ -14,9 +15,18 @@ namespace twinmcs
 {
     int runPlannersCommand(const std::vector<std::string> &args)
     {
-        if (!args.empty())
+        CommandLine line("twinmcs planners",
+                         "Lists every planner by the name 'twinmcs plan --planner' and 'twinmcs bench --planners'\n"
+                         "take (in any letter case), with a one-line description and its parameters\n"
+                         "(name = default value, and the range OMPL suggests).");
+        try
         {
-            std::cerr << "twinmcs planners: takes no arguments\n";
+            if (!line.parse(args))
+                return kExitOk;
+        }
+        catch (const boost::program_options::error &e)
+        {
+            std::cerr << "twinmcs planners: " << e.what() << "\n";
             return kExitUsage;
         }
         // Reading some deprecated parameters (BIT*'s) makes OMPL warn; the listing is not the place for that.

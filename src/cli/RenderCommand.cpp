@@ -1,11 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
+#include "CommandIo.h"
 #include "CommandLine.h"
 #include "Commands.h"
 
 #include <twinmcs/io/PlanError.h>
-#include <twinmcs/io/PlanJson.h>
 #include <twinmcs/io/ScenarioError.h>
-#include <twinmcs/io/ScenarioLoader.h>
 #include <twinmcs/model/ModelError.h>
 #include <twinmcs/render/AnimatedSvg.h>
 #include <twinmcs/render/Renderer.h>
@@ -48,25 +47,60 @@ namespace twinmcs
             return out.str();
         }
 
-        // The checks of --animate, --fps, --speed and --frames against each other and the other options.
-        void checkMotionOptions(const po::variables_map &vm, const std::string &planPath, const std::string &outPath,
-                                bool animate, const AnimationOptions &animation, int frames)
+        const char *nameOf(ImageFormat format)
         {
-            const bool framed = vm.count("frames") > 0;
+            return format == ImageFormat::Png ? "png" : "svg";
+        }
+
+        // The format of the image: --format, required for --out -, else --out's ending (which --format, if
+        // given, must agree with).
+        ImageFormat imageFormat(const std::string &outPath, const std::string &format, bool formatGiven)
+        {
+            std::optional<ImageFormat> chosen;
+            if (formatGiven)
+            {
+                if (format != "png" && format != "svg")
+                    throw po::error("--format must be png or svg, got '" + format + "'");
+                chosen = format == "png" ? ImageFormat::Png : ImageFormat::Svg;
+            }
+            if (outPath == kStandardStream)
+            {
+                if (!chosen)
+                    throw po::error("--out - writes to standard output: give --format png or --format svg");
+                return *chosen;
+            }
+            const std::string ending = endingOf(outPath);
+            if (ending != ".png" && ending != ".svg")
+                throw po::error("--out must end in .png or .svg, got '" + outPath + "'");
+            const ImageFormat byEnding = ending == ".png" ? ImageFormat::Png : ImageFormat::Svg;
+            if (chosen && *chosen != byEnding)
+                throw po::error(std::string("--format ") + nameOf(*chosen) + " does not match --out '" + outPath +
+                                "'");
+            return byEnding;
+        }
+
+        // The checks of --animate, --fps, --speed and --frames against each other and the other options.
+        void checkMotionOptions(const CommandLine &line, const std::string &planPath, const std::string &outPath,
+                                ImageFormat format, bool animate, const AnimationOptions &animation, int frames)
+        {
+            const bool framed = line.given("frames");
+            const bool toStdout = outPath == kStandardStream;
             if (animate && framed)
                 throw po::error("--animate and --frames cannot be used together (one SVG or a series of PNGs)");
             for (const char *option : {"fps", "speed"})
-                if (vm.count(option) && !vm[option].defaulted() && !animate)
+                if (line.given(option) && !animate)
                     throw po::error(std::string("--") + option + " requires --animate");
-            if ((animate || framed) && vm.count("time"))
+            if ((animate || framed) && line.given("time"))
                 throw po::error(std::string("--time cannot be used with ") + (animate ? "--animate" : "--frames") +
                                 ", which show every time");
             if ((animate || framed) && planPath.empty())
                 throw po::error(std::string(animate ? "--animate" : "--frames") + " requires --plan");
             if (animate)
             {
-                if (endingOf(outPath) != ".svg")
-                    throw po::error("--animate writes an SVG file: --out must end in .svg, got '" + outPath + "'");
+                if (format != ImageFormat::Svg)
+                    throw po::error(toStdout ? "--animate writes an SVG file: --format must be svg, got png"
+                                             : "--animate writes an SVG file: --out must end in .svg, got '" +
+                                                   outPath + "'");
                 if (!(animation.fps > 0.0 && animation.fps <= kMaxAnimationFps))
                     throw po::error("--fps must be in (0, " + text(kMaxAnimationFps) + "], got " + text(animation.fps));
                 if (!(animation.speed > 0.0 && animation.speed <= kMaxAnimationSpeed))
@@ -78,7 +112,9 @@ namespace twinmcs
                 if (frames < 1 || frames > kMaxFrames)
                     throw po::error("--frames must be 1 to " + std::to_string(kMaxFrames) + ", got " +
                                     std::to_string(frames));
-                if (endingOf(outPath) != ".png")
+                if (toStdout)
+                    throw po::error("--frames writes one file per frame: --out must be DIR/prefix.png, not -");
+                if (format != ImageFormat::Png)
                     throw po::error("--frames writes PNG files: --out must end in .png, got '" + outPath + "'");
             }
         }
@@ -92,41 +128,48 @@ namespace twinmcs
 
     int runRenderCommand(const std::vector<std::string> &args)
     {
-        po::options_description options("twinmcs render SCENARIO [--plan PLAN.json] --out FILE [options]");
-        std::string scenarioPath, planPath, outPath;
+        CommandLine line("twinmcs render SCENARIO [--plan PLAN.json] --out FILE [options]",
+                         "Draws the world, its obstacles (moving ones with their tracks) and, with a plan, every\n"
+                         "pair's path, robots and stick; or, with --animate or --frames, the plan in motion.");
+        std::string scenarioPath, planPath, outPath, format;
         RenderOptions renderOptions;
         AnimationOptions animation;
         bool animate = false;
         int frames = 0;
         const std::string fpsHelp = "with --animate: key frames per second of plan time (at most " +
                                     std::to_string(kMaxAnimationFrames) + " frames in all)";
-        options.add_options()("help,h", "show this help")(
-            "plan", po::value(&planPath), "plan file whose paths to draw")(
-            "out", po::value(&outPath)->required(), "image to write: FILE.png or FILE.svg")(
-            "scale", po::value(&renderOptions.scale)->default_value(renderOptions.scale),
+        line.operand("SCENARIO", scenarioPath, "scenario file (YAML or JSON); - reads standard input");
+        line.options()("plan", po::value(&planPath)->value_name("PLAN.json"),
+                       "plan file whose paths to draw; - reads standard input")(
+            "out", po::value(&outPath)->required()->value_name("FILE"),
+            "image to write: FILE.png or FILE.svg, or - for standard output (with --format)")(
+            "format", po::value(&format)->value_name("png|svg"),
+            "image format: required with --out -, else taken from --out's ending")(
+            "scale", po::value(&renderOptions.scale)->default_value(renderOptions.scale)->value_name("S"),
             "image pixels per world pixel")(
-            "time", po::value(&renderOptions.time),
+            "time", po::value(&renderOptions.time)->value_name("T"),
             "draw obstacles and pairs where they are at this time, s (>= 0)")(
             "animate", po::bool_switch(&animate),
-            "write an animated SVG that plays the plan (needs --plan and --out FILE.svg)")(
-            "fps", po::value(&animation.fps)->default_value(animation.fps),
-            fpsHelp.c_str())(
-            "speed", po::value(&animation.speed)->default_value(animation.speed),
+            "write an animated SVG that plays the plan (needs --plan, and --out FILE.svg or --format svg)")(
+            "fps", po::value(&animation.fps)->default_value(animation.fps)->value_name("F"), fpsHelp.c_str())(
+            "speed", po::value(&animation.speed)->default_value(animation.speed)->value_name("X"),
             "with --animate: playback speed (plan seconds per second)")(
-            "frames", po::value(&frames),
+            "frames", po::value(&frames)->value_name("N"),
             "write N PNG frames DIR/prefix-0000.png ... over the plan (needs --plan and --out DIR/prefix.png)");
-        po::variables_map vm;
+        ImageFormat imageFormatChosen = ImageFormat::Png;
         try
         {
-            if (!parseScenarioCommand(args, options, scenarioPath, vm))
+            if (!line.parse(args))
                 return kExitOk;
+            checkOneStandardInput({{"SCENARIO", scenarioPath}, {"--plan", planPath}});
             if (!(std::isfinite(renderOptions.scale) && renderOptions.scale > 0.0))
-                throw po::error("--scale must be positive, got " + std::to_string(renderOptions.scale));
-            if (endingOf(outPath) != ".png" && endingOf(outPath) != ".svg")
-                throw po::error("--out must end in .png or .svg, got '" + outPath + "'");
-            if (vm.count("time") && !(std::isfinite(renderOptions.time) && renderOptions.time >= 0.0))
-                throw po::error("--time must be finite and >= 0, got " + std::to_string(renderOptions.time));
-            checkMotionOptions(vm, planPath, outPath, animate, animation, frames);
+                throw po::error("--scale must be positive, got " + text(renderOptions.scale));
+            imageFormatChosen = imageFormat(outPath, format, line.given("format"));
+            if (line.given("time") && !(std::isfinite(renderOptions.time) && renderOptions.time >= 0.0))
+                throw po::error("--time must be finite and >= 0, got " + text(renderOptions.time));
+            checkMotionOptions(line, planPath, outPath, imageFormatChosen, animate, animation, frames);
+            if (outPath != kStandardStream)
+                checkOutputPath("out", outPath);
         }
         catch (const po::error &e)
         {
@@ -138,9 +181,9 @@ namespace twinmcs
         std::optional<Plan> plan;
         try
         {
-            scenario.emplace(loadScenario(scenarioPath));
+            scenario.emplace(readScenarioInput(scenarioPath));
             if (!planPath.empty())
-                plan.emplace(readPlanFile(planPath));
+                plan.emplace(readPlanInput(planPath));
         }
         catch (const ScenarioError &e)
         {
@@ -162,17 +205,29 @@ namespace twinmcs
         try
         {
             animation.scale = renderOptions.scale;
-            if (animate)
+            const Plan *drawn = plan ? &*plan : nullptr;
+            if (outPath == kStandardStream)
+            {
+                const std::string bytes = animate ? animatedSvg(*scenario, *plan, animation, kStdoutName)
+                                                  : drawScenario(*scenario, drawn, imageFormatChosen, renderOptions,
+                                                                 kStdoutName);
+                if (!writeStandardOutput(bytes))
+                {
+                    std::cerr << "twinmcs render: " << kStdoutName << ": cannot write\n";
+                    return kExitFailure;
+                }
+            }
+            else if (animate)
                 renderAnimatedSvg(*scenario, *plan, outPath, animation);
-            else if (vm.count("frames"))
+            else if (line.given("frames"))
                 renderFrames(*scenario, *plan, outPath, frames, renderOptions);
             else
-                renderScenario(*scenario, plan ? &*plan : nullptr, outPath, renderOptions);
+                renderScenario(*scenario, drawn, outPath, renderOptions);
         }
         catch (const ModelError &e)
         {
             // A plan the renderer cannot interpolate (times out of order): bad input.
-            std::cerr << "twinmcs render: " << planPath << ": " << e.what() << "\n";
+            std::cerr << "twinmcs render: " << inputName(planPath) << ": " << e.what() << "\n";
             return kExitUsage;
         }
         catch (const ompl::Exception &e)
