@@ -4,11 +4,14 @@
 // space, exact checker and certified motion validator. Every run also records the paper's figures per pair
 // (steps, turns, path length, Eq. 16 performance) as run properties, and the log is written for
 // ompl_benchmark_statistics (and so Planner Arena):
-//   example_compare_planners [SCENARIO.yaml] [RUNS] [TIME_LIMIT_S] [OUT.log]
+//   example_compare_planners [--scenario SCENARIO.yaml] [--runs N] [--time-limit S] [--out OUT.log]
+//   (or the same four in that order; --help for the options)
 //   ompl_benchmark_statistics OUT.log -d OUT.db
 // Paths are not simplified (Request::simplify = false): the step-wise planners' steps are what the paper
 // counts. Debian's OMPL 1.5.2 is built with an empty OMPL_VERSION, so the log's version line is rewritten
 // with the version numbers from ompl/config.h (Planner Arena wants one).
+#include "ExampleCommandLine.h"
+
 #include <twinmcs/io/ScenarioLoader.h>
 #include <twinmcs/planners/ArtificialBeeColonyPlanner.h>
 #include <twinmcs/planners/CuckooSearchPlanner.h>
@@ -27,6 +30,7 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include <cmath>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -57,10 +61,32 @@ namespace
 
 int main(int argc, char **argv)
 {
-    const std::string path = argc > 1 ? argv[1] : "scenarios/paper-static-10.yaml";
-    const unsigned int runs = argc > 2 ? static_cast<unsigned int>(std::stoul(argv[2])) : 10;
-    const double timeLimit = argc > 3 ? std::stod(argv[3]) : 5.0;
-    const std::string out = argc > 4 ? argv[4] : "compare_planners.log";
+    namespace ex = twinmcs::examples;
+    const std::string name = "example_compare_planners";
+    std::string path = "scenarios/paper-static-10.yaml", out = "compare_planners.log";
+    long long runCount = 10;
+    double timeLimit = 5.0;
+    ex::po::options_description options("options");
+    options.add_options()("scenario", ex::po::value(&path)->default_value(path)->value_name("FILE"),
+                          "scenario file")(
+        "runs", ex::po::value(&runCount)->default_value(runCount)->value_name("N"), "runs per planner, 1 to 100000")(
+        "time-limit", ex::po::value(&timeLimit)->default_value(timeLimit)->value_name("S"),
+        "time limit of each run, s (> 0)")(
+        "out", ex::po::value(&out)->default_value(out)->value_name("FILE"), "benchmark log to write");
+    ex::po::positional_options_description positional;
+    positional.add("scenario", 1).add("runs", 1).add("time-limit", 1).add("out", 1);
+    ex::po::variables_map vm;
+    if (const auto status = ex::parseExampleCommandLine(
+            argc, argv, name,
+            "Runs OMPL's Benchmark with Twin-MCS, CS, ICFA, ABCO, SDA, RRT-Connect, RRT and KPIECE on a scenario and\n"
+            "writes the log for ompl_benchmark_statistics.",
+            options, positional, vm))
+        return *status;
+    if (runCount < 1 || runCount > 100000)
+        return ex::refuse(name, "runs", "must be 1 to 100000, got " + std::to_string(runCount));
+    if (!(std::isfinite(timeLimit) && timeLimit > 0.0))
+        return ex::refuse(name, "time-limit", "must be positive, got " + ex::text(timeLimit));
+    const auto runs = static_cast<unsigned int>(runCount);
     ompl::RNG::setSeed(2016);
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     try
@@ -104,17 +130,17 @@ int main(int argc, char **argv)
         benchmark.benchmark(request);
         if (!benchmark.saveResultsToFile(out.c_str()))
         {
-            std::cerr << "example_compare_planners: cannot write " << out << "\n";
-            return 1;
+            std::cerr << name << ": cannot write " << out << "\n";
+            return ex::kExitFailure;
         }
         writeVersion(out);
         std::cout << "wrote " << out << " (" << runs << " runs of 8 planners on " << setup.scenario().name()
                   << "); load it with: ompl_benchmark_statistics " << out << " -d " << out << ".db\n";
-        return 0;
+        return ex::kExitOk;
     }
     catch (const std::exception &e)
     {
-        std::cerr << "example_compare_planners: " << e.what() << "\n";
-        return 2;
+        std::cerr << name << ": " << e.what() << "\n";
+        return ex::kExitUsage;
     }
 }

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // A plain OMPL problem, nothing twinmcs-specific but the planner: a point robot with a heading (SE(2)) in a
 // 100 x 100 square with two discs in the way, solved by TwinMCS and by RRT-Connect through SimpleSetup.
-//   example_se2_twinmcs_vs_rrtconnect [TIME_LIMIT_S]
+//   example_se2_twinmcs_vs_rrtconnect [--time-limit S]   (or the time limit alone; --help for the options)
+#include "ExampleCommandLine.h"
+
 #include <twinmcs/planners/TwinMCS.h>
 
 #include <ompl/base/spaces/SE2StateSpace.h>
@@ -57,7 +59,22 @@ namespace
 
 int main(int argc, char **argv)
 {
-    const double timeLimit = argc > 1 ? std::stod(argv[1]) : 5.0;
+    namespace ex = twinmcs::examples;
+    const std::string name = "example_se2_twinmcs_vs_rrtconnect";
+    double timeLimit = 5.0;
+    ex::po::options_description options("options");
+    options.add_options()("time-limit", ex::po::value(&timeLimit)->default_value(timeLimit)->value_name("S"),
+                          "time limit of each planner, s (> 0)");
+    ex::po::positional_options_description positional;
+    positional.add("time-limit", 1);
+    ex::po::variables_map vm;
+    if (const auto status = ex::parseExampleCommandLine(
+            argc, argv, name,
+            "Solves an SE(2) problem (two discs in a 100 x 100 square) with TwinMCS and with RRT-Connect.", options,
+            positional, vm))
+        return *status;
+    if (!(std::isfinite(timeLimit) && timeLimit > 0.0))
+        return ex::refuse(name, "time-limit", "must be positive, got " + ex::text(timeLimit));
     ompl::RNG::setSeed(3);
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
 
@@ -82,5 +99,5 @@ int main(int argc, char **argv)
     twin->setClearanceThreshold(3.0);
     const bool twinSolved = solveWith(ss, twin, timeLimit);
     const bool rrtSolved = solveWith(ss, std::make_shared<og::RRTConnect>(ss.getSpaceInformation()), timeLimit);
-    return twinSolved && rrtSolved ? 0 : 1;
+    return twinSolved && rrtSolved ? ex::kExitOk : ex::kExitFailure;
 }
