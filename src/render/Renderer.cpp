@@ -22,7 +22,8 @@ namespace twinmcs
                 throw ompl::Exception("the render scale must be finite and positive, got " +
                                       detail::formatNumber("%g", options.scale));
             if (!std::isfinite(options.time))
-                throw ompl::Exception("the render time must be finite, got " + detail::formatNumber("%g", options.time));
+                throw ompl::Exception("the render time must be finite, got " +
+                                      detail::formatNumber("%g", options.time));
         }
 
         // `path` with "-NNNN" inserted before its ending (which imageFormatOf() has found).
@@ -75,8 +76,9 @@ namespace twinmcs
                 RenderOptions frameOptions = options;
                 frameOptions.time = count == 1 ? 0.0 : duration * k / (count - 1);
                 const std::string file = framePath(path, k);
-                const detail::Picture picture = detail::drawPicture(scenario, &plan, frameOptions, width, height,
-                                                                    ImageFormat::Png, detail::PictureLayer::Whole, file);
+                const detail::Picture picture =
+                    detail::drawPicture(scenario, &plan, frameOptions, width, height, ImageFormat::Png,
+                                        detail::PictureLayer::Whole, file);
                 writeFileAtomically(file, picture.bytes, "");
                 written.push_back(file);
             }

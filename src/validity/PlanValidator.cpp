@@ -703,9 +703,10 @@ namespace twinmcs
             }
             if (plan.status == PlanStatus::Exact)
                 if (const auto miss = endMiss(*spec, w.back(), scenario_.goalTolerance()))
-                    report(w.back()[0], name, name + " ends with its robots " + num(miss->robotI) + " and " +
-                                                  num(miss->robotJ) + " px from their goals, more than goal_tolerance " +
-                                                  num(scenario_.goalTolerance()) + ", but the status is exact");
+                    report(w.back()[0], name,
+                           name + " ends with its robots " + num(miss->robotI) + " and " + num(miss->robotJ) +
+                               " px from their goals, more than goal_tolerance " + num(scenario_.goalTolerance()) +
+                               ", but the status is exact");
             if (separationKept)
                 tracks.push_back(std::move(track));
         }

@@ -126,8 +126,10 @@ BOOST_AUTO_TEST_CASE(bad_command_lines_get_one_message_and_exit_2)
         {"planners --all", "twinmcs planners: unrecognised option '--all'\n"},
         {"validate scenarios/open.yaml", "twinmcs validate: missing PLAN.json (see --help)\n"},
         {"validate scenarios/open.yaml a.json b.json", "twinmcs validate: unexpected argument 'b.json' (see --help)\n"},
-        {"validate - -", "twinmcs validate: standard input can be read only once: SCENARIO and PLAN.json are both '-'\n"},
-        {"render - --plan - --out x.png", "twinmcs render: standard input can be read only once: SCENARIO and --plan are both '-'\n"},
+        {"validate - -",
+         "twinmcs validate: standard input can be read only once: SCENARIO and PLAN.json are both '-'\n"},
+        {"render - --plan - --out x.png",
+         "twinmcs render: standard input can be read only once: SCENARIO and --plan are both '-'\n"},
         {"plan --planner rrtconnect", "twinmcs plan: missing SCENARIO (see --help)\n"},
         {"--bogus", "twinmcs: unrecognised option '--bogus'\n"}};
     for (const auto &[args, message] : cases)
@@ -164,9 +166,9 @@ BOOST_AUTO_TEST_CASE(seeds_and_counts_do_not_wrap_round)
     BOOST_TEST(shell("twinmcs plan scenarios/open.yaml --planner rrtconnect --iterations -1").err ==
                "twinmcs plan: --iterations must be an integer from 0 to 9223372036854775807, got '-1'\n");
     // The largest seed is a seed, and is written as given.
-    BOOST_TEST_REQUIRE(shell("twinmcs plan scenarios/open.yaml --planner rrtconnect --seed 9223372036854775807 --out '" +
-                             out + "'")
-                           .status == 0);
+    const Outcome largest =
+        shell("twinmcs plan scenarios/open.yaml --planner rrtconnect --seed 9223372036854775807 --out '" + out + "'");
+    BOOST_TEST_REQUIRE(largest.status == 0, largest.err);
     BOOST_TEST(readPlanFile(out).seed == 9223372036854775807u);
 }
 
@@ -310,9 +312,11 @@ BOOST_AUTO_TEST_CASE(plans_carry_the_version_and_older_plans_still_validate)
     BOOST_TEST(text.find("\"twinmcs_version\": \"" + version() + "\"") != std::string::npos, text);
     BOOST_TEST(readPlanFile(openPlan()).version == version());
     // A plan written before the key existed.
-    const Outcome o = shell("twinmcs validate scenarios/paper-static-10.yaml tests/data/golden/paper-static-10.rrtconnect.seed7.json");
+    const std::string golden = "tests/data/golden/paper-static-10.rrtconnect.seed7.json";
+    BOOST_TEST(CliRunner::slurp(golden).find("twinmcs_version") == std::string::npos);
+    const Outcome o = shell("twinmcs validate scenarios/paper-static-10.yaml " + golden);
     BOOST_TEST(o.status == 0, o.err);
-    BOOST_TEST(o.out == "tests/data/golden/paper-static-10.rrtconnect.seed7.json: valid\n");
+    BOOST_TEST(o.out == golden + ": valid\n");
 }
 
 BOOST_AUTO_TEST_CASE(planner_names_in_any_case_and_the_listing_in_canonical_names)
