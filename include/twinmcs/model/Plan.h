@@ -44,6 +44,11 @@ namespace twinmcs
     {
         /** The format's name and version; the readers accept "twinmcs-plan/1" only. */
         std::string format{"twinmcs-plan/1"};
+        /**
+         * The version of twinmcs that made the plan, "MAJOR.MINOR.PATCH" (the optional top-level key
+         * `twinmcs_version`); empty when unknown, e.g. for a file written before the key existed.
+         */
+        std::string version;
         /** The scenario's name. */
         std::string scenario;
         /** The planner's name. */
