@@ -85,16 +85,21 @@ namespace twinmcs
                   [](const BenchFigure &a, const BenchFigure &b) { return a.file < b.file; });
     }
 
+    std::vector<std::string> BenchFigures::fileNames()
+    {
+        std::vector<std::string> names;
+        for (std::size_t k = 0; k < kKinds.size(); ++k)
+            for (const bool dynamic : {false, true})
+                names.push_back(figureFile(static_cast<int>(2 * k + (dynamic ? 2 : 1)), kKinds[k].slug, dynamic));
+        return names;
+    }
+
     void BenchFigures::write(const std::string &directory) const
     {
         for (const BenchFigure &figure : figures_)
             writeFileAtomically(directory + "/" + figure.file, drawBarChartPng(figure.chart), "BenchFigures");
-        for (std::size_t k = 0; k < kKinds.size(); ++k)
-            for (const bool dynamic : {false, true})
-            {
-                const std::string file = figureFile(static_cast<int>(2 * k + (dynamic ? 2 : 1)), kKinds[k].slug, dynamic);
-                if (std::none_of(figures_.begin(), figures_.end(), [&](const BenchFigure &f) { return f.file == file; }))
-                    std::remove((directory + "/" + file).c_str());
-            }
+        for (const std::string &file : fileNames())
+            if (std::none_of(figures_.begin(), figures_.end(), [&](const BenchFigure &f) { return f.file == file; }))
+                std::remove((directory + "/" + file).c_str());
     }
 }  // namespace twinmcs

@@ -35,6 +35,9 @@ namespace twinmcs
         /** The figures of `records`. */
         explicit BenchFigures(const std::vector<RunRecord> &records);
 
+        /** Every file name of this naming scheme, the paper's Figs. 1-10 in order (whether drawn or not). */
+        static std::vector<std::string> fileNames();
+
         /** The figures, ordered by file name (the paper's figure order). */
         const std::vector<BenchFigure> &figures() const { return figures_; }
 
