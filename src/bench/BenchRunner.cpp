@@ -7,6 +7,8 @@
 #include <twinmcs/model/PairTrajectory.h>
 #include <twinmcs/validity/PlanValidator.h>
 
+#include "BenchProgress.h"
+#include "ChildProcess.h"
 #include "TextFormat.h"
 
 #include <ompl/util/Exception.h>
@@ -25,15 +27,11 @@
 #include <ostream>
 #include <set>
 
-#include <fcntl.h>
 #include <sys/resource.h>
 #include <sys/time.h>
 #include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>
-
-// The process environment (POSIX), copied for the children.
-extern char **environ;
 
 namespace twinmcs
 {
@@ -47,25 +45,6 @@ namespace twinmcs
         constexpr double kDeadlineSlack = 30.0;
         // The longest excerpt of a child's log quoted in a message.
         constexpr std::size_t kMaxQuotedLog = 300;
-        // The progress bar: width in characters, and the share of runs between two lines off a terminal.
-        constexpr int kBarWidth = 24;
-        constexpr int kLineBuckets = 20;
-        constexpr int kExecFailed = 127;
-        constexpr double kLargestMemoryLimitMb = 1099511627776.0;  // 2^40 MB
-
-        // Whether this build runs under AddressSanitizer (GCC and clang predefine __SANITIZE_ADDRESS__; older
-        // clang only answers __has_feature): its children, the same executable, are then sanitized too.
-#if defined(__SANITIZE_ADDRESS__)
-        constexpr bool kAddressSanitized = true;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-        constexpr bool kAddressSanitized = true;
-#else
-        constexpr bool kAddressSanitized = false;
-#endif
-#else
-        constexpr bool kAddressSanitized = false;
-#endif
 
         double secondsSince(Clock::time_point start)
         {
@@ -97,72 +76,6 @@ namespace twinmcs
                 args.push_back(std::to_string(spec.iterations));
             }
             return args;
-        }
-
-        // Starts `args` with standard input from /dev/null and standard output and error to `logPath`.
-        pid_t spawn(const std::vector<std::string> &args, const std::string &logPath, double memoryLimitMb)
-        {
-            const int log = ::open(logPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-            if (log < 0)
-                throw ompl::Exception("BenchRunner", "cannot create " + logPath + ": " + std::strerror(errno));
-            const int null = ::open("/dev/null", O_RDONLY | O_CLOEXEC);
-            if (null < 0)
-            {
-                const int error = errno;
-                ::close(log);
-                throw ompl::Exception("BenchRunner", std::string("cannot open /dev/null: ") + std::strerror(error));
-            }
-            std::vector<char *> argv;
-            for (const std::string &arg : args)
-                argv.push_back(const_cast<char *>(arg.c_str()));
-            argv.push_back(nullptr);
-            // Limits beyond 2^40 MB (a petabyte) are as good as none; clamping keeps the conversions defined.
-            const double limitMb = std::min(memoryLimitMb, kLargestMemoryLimitMb);
-            rlimit limit{};
-            limit.rlim_cur = limit.rlim_max = static_cast<rlim_t>(limitMb * 1024.0 * 1024.0);
-            const bool addressLimit = limitMb > 0.0 && !kAddressSanitized;
-            // A sanitized child cannot start under an address-space limit (AddressSanitizer reserves terabytes
-            // of address space for its shadow memory): it gets the sanitizer's own resident-memory limit.
-            std::vector<std::string> environment;
-            const bool rssLimit = limitMb > 0.0 && kAddressSanitized;
-            for (char **entry = environ; *entry != nullptr; ++entry)
-                if (!rssLimit || std::strncmp(*entry, "ASAN_OPTIONS=", 13) != 0)
-                    environment.emplace_back(*entry);
-            if (rssLimit)
-            {
-                const char *options = std::getenv("ASAN_OPTIONS");
-                std::string asan = "ASAN_OPTIONS=";
-                if (options != nullptr && *options != '\0')
-                    asan += std::string(options) + ":";
-                asan += "hard_rss_limit_mb=" + std::to_string(static_cast<long long>(std::ceil(limitMb)));
-                environment.push_back(asan);
-            }
-            std::vector<char *> envp;
-            for (const std::string &entry : environment)
-                envp.push_back(const_cast<char *>(entry.c_str()));
-            envp.push_back(nullptr);
-
-            const pid_t pid = ::fork();
-            if (pid == 0)
-            {
-                // The child: only async-signal-safe calls until execve.
-                ::dup2(null, STDIN_FILENO);
-                ::dup2(log, STDOUT_FILENO);
-                ::dup2(log, STDERR_FILENO);
-                if (addressLimit)
-                    ::setrlimit(RLIMIT_AS, &limit);
-                ::execve(argv[0], argv.data(), envp.data());
-                const char message[] = "twinmcs bench: cannot execute the planner process\n";
-                const ssize_t ignored = ::write(STDERR_FILENO, message, sizeof message - 1);
-                (void)ignored;
-                ::_exit(kExecFailed);
-            }
-            const int error = errno;
-            ::close(log);
-            ::close(null);
-            if (pid < 0)
-                throw ompl::Exception("BenchRunner", std::string("cannot start a child process: ") + std::strerror(error));
-            return pid;
         }
 
         // The last non-empty line of a child's log, shortened.
@@ -238,80 +151,6 @@ namespace twinmcs
             double deadline;
             bool killed{false};
         };
-
-        /** The progress bar on standard error. */
-        class Progress
-        {
-        public:
-            Progress(std::ostream *out, bool terminal, std::size_t total)
-              : out_(out), terminal_(terminal), total_(total), started_(Clock::now())
-            {
-                draw();
-            }
-
-            void finished(bool success)
-            {
-                ++done_;
-                failed_ += success ? 0 : 1;
-                draw();
-            }
-
-            // On a terminal, redraws about once a second so that the clock moves during long runs.
-            void tick()
-            {
-                if (terminal_ && secondsSince(drawn_) >= 1.0)
-                    draw();
-            }
-
-        private:
-            static std::string clock(double seconds)
-            {
-                const long s = std::lround(seconds);
-                char text[32];
-                std::snprintf(text, sizeof text, "%ld:%02ld", s / 60, s % 60);
-                return text;
-            }
-
-            void draw()
-            {
-                if (out_ == nullptr || total_ == 0)
-                    return;
-                const int bucket = static_cast<int>(done_ * kLineBuckets / total_);
-                if (!terminal_ && done_ > 0 && bucket == lastBucket_ && done_ < total_)
-                    return;
-                if (!terminal_ && done_ == 0)
-                    return;
-                lastBucket_ = bucket;
-                drawn_ = Clock::now();
-                const double elapsed = secondsSince(started_);
-                const int filled = static_cast<int>(done_ * kBarWidth / total_);
-                std::string line = "twinmcs bench: [" + std::string(static_cast<std::size_t>(filled), '#') +
-                                   std::string(static_cast<std::size_t>(kBarWidth - filled), '.') + "] " +
-                                   std::to_string(done_) + "/" + std::to_string(total_) + " runs, " +
-                                   std::to_string(failed_) + " failed, " + clock(elapsed) + " elapsed";
-                if (done_ > 0 && done_ < total_)
-                    line += ", ETA " + clock(elapsed / static_cast<double>(done_) * static_cast<double>(total_ - done_));
-                if (terminal_)
-                {
-                    const std::size_t width = line.size();
-                    line.append(previousWidth_ > width ? previousWidth_ - width : 0, ' ');
-                    previousWidth_ = width;
-                    *out_ << '\r' << line << (done_ == total_ ? "\n" : "") << std::flush;
-                }
-                else
-                    *out_ << line << "\n" << std::flush;
-            }
-
-            std::ostream *out_;
-            bool terminal_;
-            std::size_t total_;
-            std::size_t done_{0};
-            std::size_t failed_{0};
-            int lastBucket_{-1};
-            std::size_t previousWidth_{0};
-            Clock::time_point started_;
-            Clock::time_point drawn_{Clock::now()};
-        };
     }  // namespace
 
     BenchRunner::BenchRunner(const std::vector<Scenario> &scenarios, BenchRunnerOptions options)
@@ -325,6 +164,9 @@ namespace twinmcs
         if (!std::isfinite(options_.memoryLimitMb) || options_.memoryLimitMb < 0.0)
             throw ompl::Exception("BenchRunner", "memoryLimitMb must be finite and >= 0, got " +
                                                      std::to_string(options_.memoryLimitMb));
+        if (!std::isfinite(options_.stopGrace) || options_.stopGrace < 0.0)
+            throw ompl::Exception("BenchRunner", "stopGrace must be finite and >= 0, got " +
+                                                     std::to_string(options_.stopGrace));
         if (options_.executable.empty())
             options_.executable = selfExecutable();
         for (const Scenario &scenario : scenarios)
@@ -368,7 +210,7 @@ namespace twinmcs
         std::vector<std::optional<RunRecord>> records(specs.size());
         std::vector<Child> running;
         std::size_t next = 0;
-        Progress progress(options_.progress, options_.progressIsTerminal, specs.size());
+        BenchProgress progress(options_.progress, options_.progressIsTerminal, specs.size());
         const auto planPathOf = [&](const RunSpec &spec) { return (plans / (runId(spec) + ".json")).string(); };
         const auto logPathOf = [&](const RunSpec &spec) { return (logs / (runId(spec) + ".log")).string(); };
 
@@ -472,9 +314,30 @@ namespace twinmcs
             progress.finished(records[child.index]->succeeded());
         };
 
+        // The temporary file of a plan that a killed child was writing (writeFileAtomically's
+        // ".<name>.tmp.<pid>.<n>"), and with `all` also its log and plan: the files of a run that did not finish.
+        const auto removeFilesOf = [&](const Child &child, bool all) {
+            const RunSpec &spec = specs[child.index];
+            if (all)
+            {
+                std::filesystem::remove(logPathOf(spec), error);
+                std::filesystem::remove(planPathOf(spec), error);
+            }
+            const std::string temporary = "." + runId(spec) + ".json.tmp." + std::to_string(child.pid) + ".";
+            for (std::filesystem::directory_iterator it(plans, error), end; !error && it != end; it.increment(error))
+                if (it->path().filename().string().rfind(temporary, 0) == 0)
+                    std::filesystem::remove(it->path(), error);
+        };
+        const auto record = [&](const Child &child, int status, const rusage &usage) {
+            finish(child, status, usage);
+            if (child.killed)
+                removeFilesOf(child, false);
+        };
+        const auto stopRequested = [&] { return options_.stopRequested && options_.stopRequested() != 0; };
+
         try
         {
-            while (next < specs.size() || !running.empty())
+            while ((next < specs.size() || !running.empty()) && !stopRequested())
             {
                 while (running.size() < options_.jobs && next < specs.size())
                 {
@@ -483,8 +346,8 @@ namespace twinmcs
                     std::filesystem::remove(planPath, error);
                     const double deadline = options_.killAfter > 0.0 ? options_.killAfter
                                                                      : kDeadlineFactor * spec.timeLimit + kDeadlineSlack;
-                    const pid_t pid = spawn(childArguments(options_.executable, spec, planPath), logPathOf(spec),
-                                            options_.memoryLimitMb);
+                    const pid_t pid = spawnChild(childArguments(options_.executable, spec, planPath), logPathOf(spec),
+                                                 options_.memoryLimitMb);
                     running.push_back({next, pid, Clock::now(), deadline});
                     ++next;
                 }
@@ -498,13 +361,13 @@ namespace twinmcs
                     {
                         const Child child = *it;
                         it = running.erase(it);
-                        finish(child, status, usage);
+                        record(child, status, usage);
                         reaped = true;
                         continue;
                     }
                     if (!it->killed && secondsSince(it->started) > it->deadline)
                     {
-                        ::kill(it->pid, SIGKILL);
+                        signalChild(it->pid, SIGKILL);
                         it->killed = true;
                     }
                     ++it;
@@ -516,22 +379,47 @@ namespace twinmcs
                     progress.tick();
                 }
             }
+            if (!running.empty() || next < specs.size())
+            {
+                // Stopped: the children that have exited already are finished runs; the others are stopped.
+                for (auto it = running.begin(); it != running.end();)
+                {
+                    int status = 0;
+                    rusage usage{};
+                    if (::wait4(it->pid, &status, WNOHANG, &usage) != it->pid)
+                    {
+                        ++it;
+                        continue;
+                    }
+                    const Child child = *it;
+                    it = running.erase(it);
+                    record(child, status, usage);
+                }
+                progress.stopping(running.size(), specs.size() - next);
+                std::vector<pid_t> pids;
+                for (const Child &child : running)
+                    pids.push_back(child.pid);
+                stopChildren(pids, options_.stopGrace);
+                const std::vector<Child> stopped = std::move(running);
+                running.clear();
+                for (const Child &child : stopped)
+                    removeFilesOf(child, true);
+            }
         }
         catch (...)
         {
+            std::vector<pid_t> pids;
             for (const Child &child : running)
-            {
-                ::kill(child.pid, SIGKILL);
-                int status = 0;
-                ::waitpid(child.pid, &status, 0);
-            }
+                pids.push_back(child.pid);
+            stopChildren(pids, 0.0);
             throw;
         }
 
         std::vector<RunRecord> result;
         result.reserve(records.size());
         for (std::optional<RunRecord> &record : records)
-            result.push_back(std::move(*record));
+            if (record)
+                result.push_back(std::move(*record));
         return result;
     }
 }  // namespace twinmcs

@@ -6,3 +6,4 @@ twinmcs_add_test(test_bench_figures SOURCES test_bench_figures.cpp LIBS twinmcs_
 # Runs child processes: fake planners (shell scripts) and the real tool ($TWINMCS_CLI).
 twinmcs_add_test(test_bench_runner SOURCES test_bench_runner.cpp LIBS twinmcs_bench)
 twinmcs_add_test(test_bench_output_folder SOURCES test_bench_output_folder.cpp LIBS twinmcs_bench)
+twinmcs_add_test(test_bench_signal_interruption SOURCES test_signal_interruption.cpp LIBS twinmcs_bench)

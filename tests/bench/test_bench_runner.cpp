@@ -9,12 +9,17 @@
 
 #include <ompl/util/Exception.h>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+
+#include <sys/wait.h>
+#include <unistd.h>
 
 using namespace twinmcs;
 namespace fs = std::filesystem;
@@ -23,7 +28,9 @@ namespace
 {
     // A stand-in for `twinmcs plan`: it behaves as its --planner says. "waiter" writes a timeout plan after
     // (4 - seed) / 10 s and exits 3, "liar" writes it but exits 0, "stranger" writes one for seed 99,
-    // "usage" exits 2, "failer" exits 1, "segfault" is ended by SIGSEGV, "sleeper" sleeps for a minute;
+    // "usage" exits 2, "failer" exits 1, "segfault" is ended by SIGSEGV, "sleeper" sleeps for a minute (its pid
+    // appended to DIR/sleeper.pids), "writer" writes its plan and a temporary plan file and then sleeps,
+    // "stubborn" ignores SIGTERM and waits for a child that sleeps (its pid in DIR/stubborn.pid);
     // "timer" writes a plan of the straight path to the goal whose metrics carry first_exact_time and
     // final_time 0.25: exact with 0.125 (seed 1), exact with -1 (seed 2), approximate with 0.125 (seed 3).
     const char *const kFakePlanner = R"sh(#!/bin/sh
@@ -52,7 +59,9 @@ case "$planner" in
   usage) echo "twinmcs plan: bad option" >&2; exit 2 ;;
   failer) echo "twinmcs plan: boom" >&2; exit 1 ;;
   segfault) kill -SEGV $$ ;;
-  sleeper) exec sleep 60 ;;
+  sleeper) echo $$ >> "$(dirname "$out")/../sleeper.pids"; exec sleep 60 ;;
+  writer) printf '{' > "$(dirname "$out")/.$(basename "$out").tmp.$$.0"; plan "$seed"; exec sleep 60 ;;
+  stubborn) trap '' TERM; sleep 60 & echo $$ > "$(dirname "$out")/../stubborn.pid"; wait; exit 3 ;;
 esac
 exit 1
 )sh";
@@ -87,6 +96,48 @@ exit 1
         std::stringstream text;
         text << in.rdbuf();
         return text.str();
+    }
+
+    // The processes of process group `group` that are not zombies (from /proc/PID/stat: state, ppid, pgrp).
+    std::vector<int> livingMembers(int group)
+    {
+        std::vector<int> members;
+        for (const fs::directory_entry &entry : fs::directory_iterator("/proc"))
+        {
+            const std::string stat = slurp(entry.path().string() + "/stat");
+            const auto end = stat.rfind(')');
+            if (end == std::string::npos)
+                continue;
+            std::istringstream fields(stat.substr(end + 1));
+            char state = 0;
+            int parent = 0, pgrp = 0;
+            fields >> state >> parent >> pgrp;
+            if (fields && pgrp == group && state != 'Z' && state != 'X')
+                members.push_back(std::stoi(entry.path().filename().string()));
+        }
+        return members;
+    }
+
+    // True once no process of `group` is alive; gives up after a minute (a backstop, not a timing bound).
+    bool groupEnds(int group)
+    {
+        const auto giveUp = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+        while (!livingMembers(group).empty())
+        {
+            if (std::chrono::steady_clock::now() > giveUp)
+                return false;
+            ::usleep(10'000);
+        }
+        return true;
+    }
+
+    std::vector<std::string> filesIn(const std::string &directory)
+    {
+        std::vector<std::string> names;
+        for (const fs::directory_entry &entry : fs::directory_iterator(directory))
+            names.push_back(entry.path().filename().string());
+        std::sort(names.begin(), names.end());
+        return names;
     }
 }  // namespace
 
@@ -243,4 +294,80 @@ BOOST_AUTO_TEST_CASE(bad_options_and_unknown_scenarios_are_refused)
     unknown.scenario = "elsewhere";
     BOOST_CHECK_THROW(runner.run({unknown}), ompl::Exception);
     BOOST_CHECK_THROW(runner.run({specOf("rrt", 1), specOf("rrt", 1)}), ompl::Exception);
+}
+
+BOOST_AUTO_TEST_CASE(a_stop_keeps_the_finished_runs_and_ends_every_child)
+{
+    const TempDir dir("bench-runner");
+    BenchRunnerOptions options;
+    options.executable = fakePlanner(dir);
+    options.directory = dir.path();
+    options.jobs = 3;
+    std::ostringstream progress;
+    options.progress = &progress;
+    // Asked to stop once the waiter has been recorded (the third job then starts sleeper 2) and the writer has
+    // written its files: the writer and two sleepers are running, sleeper 3 has not started.
+    options.stopRequested = [&] {
+        const bool waiterDone = fs::exists(dir.file("logs/open__sleeper__seed2.log"));
+        return waiterDone && fs::exists(dir.file("plans/open__writer__seed1.json")) ? SIGINT : 0;
+    };
+    const BenchRunner runner({loadScenario("scenarios/open.yaml")}, options);
+    const std::vector<RunRecord> r = runner.run(
+        {specOf("writer", 1), specOf("waiter", 3), specOf("sleeper", 1), specOf("sleeper", 2), specOf("sleeper", 3)});
+    BOOST_TEST_REQUIRE(r.size() == 1u);
+    BOOST_TEST(r[0].id() == "open__waiter__seed3");
+    BOOST_TEST(statusOf(r[0]) == "timeout");
+    // Only the finished run's files are kept: no log, plan or temporary plan of the stopped runs.
+    BOOST_TEST(filesIn(dir.file("logs")) == std::vector<std::string>{"open__waiter__seed3.log"},
+               boost::test_tools::per_element());
+    BOOST_TEST(filesIn(dir.file("plans")) == std::vector<std::string>{"open__waiter__seed3.json"},
+               boost::test_tools::per_element());
+    // Both sleepers were started, and neither lives on.
+    std::istringstream pids(slurp(dir.file("sleeper.pids")));
+    std::vector<int> sleepers;
+    for (int pid = 0; pids >> pid;)
+        sleepers.push_back(pid);
+    BOOST_TEST(sleepers.size() == 2u);
+    for (const int pid : sleepers)
+    {
+        BOOST_TEST(groupEnds(pid), pid);
+        int status = 0;
+        BOOST_TEST(::waitpid(pid, &status, WNOHANG) == -1);  // reaped by the runner already
+    }
+    BOOST_TEST(progress.str().find("stopping after 1/5 runs: 3 running run(s) stopped, 1 not started") !=
+                   std::string::npos,
+               progress.str());
+}
+
+BOOST_AUTO_TEST_CASE(a_child_that_ignores_sigterm_is_killed_after_the_grace_period)
+{
+    const TempDir dir("bench-runner");
+    BenchRunnerOptions options;
+    options.executable = fakePlanner(dir);
+    options.directory = dir.path();
+    options.stopGrace = 0.25;
+    options.stopRequested = [&] { return slurp(dir.file("stubborn.pid")).empty() ? 0 : SIGTERM; };
+    const BenchRunner runner({loadScenario("scenarios/open.yaml")}, options);
+    const std::vector<RunRecord> r = runner.run({specOf("stubborn", 1)});
+    BOOST_TEST(r.empty());
+    const int pid = std::stoi(slurp(dir.file("stubborn.pid")));
+    // The shell and its sleeping child, in the shell's process group, are both gone.
+    BOOST_TEST(groupEnds(pid));
+    BOOST_TEST(filesIn(dir.file("logs")).empty());
+    BOOST_TEST(filesIn(dir.file("plans")).empty());
+}
+
+BOOST_AUTO_TEST_CASE(a_stop_before_the_first_run_starts_none)
+{
+    const TempDir dir("bench-runner");
+    BenchRunnerOptions options;
+    options.executable = fakePlanner(dir);
+    options.directory = dir.path();
+    options.stopRequested = [] { return SIGINT; };
+    const BenchRunner runner({loadScenario("scenarios/open.yaml")}, options);
+    BOOST_TEST(runner.run({specOf("sleeper", 1), specOf("sleeper", 2)}).empty());
+    BOOST_TEST(!fs::exists(dir.file("sleeper.pids")));
+    BenchRunnerOptions negative;
+    negative.stopGrace = -1.0;
+    BOOST_CHECK_THROW(BenchRunner({}, negative), ompl::Exception);
 }

@@ -4,6 +4,7 @@
 #include <twinmcs/bench/RunRecord.h>
 #include <twinmcs/model/Scenario.h>
 
+#include <functional>
 #include <iosfwd>
 #include <memory>
 #include <string>
@@ -44,6 +45,17 @@ namespace twinmcs
          * every 5 % of the runs (and at the end).
          */
         bool progressIsTerminal{false};
+        /**
+         * Polled by run() between its waits for the children (every 20 ms at most, and at once when a signal
+         * interrupts the wait): a non-zero result, the number of the signal that asks the bench to stop
+         * (SignalInterruption::signal()), stops it. Empty (default): the bench is never stopped.
+         */
+        std::function<int()> stopRequested;
+        /**
+         * How long the children that a stop finds running get to end after SIGTERM before they are killed
+         * (SIGKILL), s (finite, >= 0).
+         */
+        double stopGrace{3.0};
     };
 
     /**
@@ -59,14 +71,22 @@ namespace twinmcs
      *
      * The progress bar shows runs done of total, failures (runs that did not succeed) and the expected time
      * left.
+     *
+     * Each child runs in a process group of its own (a terminal's Ctrl-C reaches the bench alone), and is
+     * killed if the bench dies before reaping it. When BenchRunnerOptions::stopRequested answers a signal, the
+     * bench starts no more runs, records the children that have already exited, and stops the others: SIGTERM
+     * to their process groups, BenchRunnerOptions::stopGrace s, then SIGKILL, every one reaped. The runs it
+     * stopped and those it never started are left out: it removes the stopped runs' log and plan files (and
+     * the temporary file of a plan being written), so that DIR/logs and DIR/plans hold the finished runs only.
      */
     class BenchRunner
     {
     public:
         /**
          * @param scenarios the scenarios the specs name (by Scenario::name()); their validators are built here.
-         * @throws ompl::Exception if jobs is 0, killAfter or memoryLimitMb is negative or not finite, or two
-         *         scenarios share a name; ModelError if a scenario's obstacles cannot be prepared for validation.
+         * @throws ompl::Exception if jobs is 0, killAfter, memoryLimitMb or stopGrace is negative or not finite,
+         *         or two scenarios share a name; ModelError if a scenario's obstacles cannot be prepared for
+         *         validation.
          */
         BenchRunner(const std::vector<Scenario> &scenarios, BenchRunnerOptions options);
         ~BenchRunner();
@@ -75,7 +95,9 @@ namespace twinmcs
 
         /**
          * Runs every spec and returns their records in the order of `specs`, whatever the order in which the
-         * runs finish. If run() throws, every child it started has been killed and reaped.
+         * runs finish. If a stop is requested (BenchRunnerOptions::stopRequested), it returns the records of the
+         * runs that finished before, in the order of `specs`: fewer than `specs`, maybe none. If run() throws,
+         * every child it started has been killed and reaped.
          * @throws ompl::Exception if a spec names an unknown scenario, two specs are the same run (scenario,
          *         planner and seed), a directory or log file cannot be created, or a child process cannot be
          *         forked.
