@@ -2,6 +2,7 @@
 #include <twinmcs/bench/BenchReport.h>
 
 #include <twinmcs/bench/BenchStatistics.h>
+#include <twinmcs/bench/SignalInterruption.h>
 
 #include "TextFormat.h"
 
@@ -151,9 +152,22 @@ namespace twinmcs
             limitText += (limitText.empty() ? "" : ", ") + formatShortest(limit);
 
         out << "# twinmcs bench report\n\n";
+        if (context_.interruptedBy != 0)
+        {
+            const std::size_t planned = std::max(context_.plannedRuns, records_.size());
+            out << "**Incomplete: this bench was interrupted by " << signalName(context_.interruptedBy) << ".** "
+                << records_.size() << " of " << planned
+                << " runs finished; the report, runs.csv and benchmark.log hold those only. The "
+                << planned - records_.size()
+                << " other run(s) were stopped while running or never started, and none of their logs or plans "
+                   "is kept.\n\n";
+        }
         if (!context_.startTime.empty() || !context_.host.empty())
             out << "Started " << context_.startTime << (context_.host.empty() ? "" : " on `" + context_.host + "`")
                 << ". ";
+        if (!context_.version.empty())
+            out << "twinmcs " << context_.version
+                << (context_.omplVersion.empty() ? "" : ", OMPL " + context_.omplVersion) << ". ";
         out << records_.size() << " runs: " << scenarios.size() << " scenario(s) × " << planners.size()
             << " planner(s) × " << seeds.size() << " seed(s), time limit " << (limitText.empty() ? "–" : limitText)
             << " s, " << context_.jobs << " parallel job(s).\n\n";

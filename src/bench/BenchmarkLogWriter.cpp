@@ -3,6 +3,9 @@
 
 #include "TextFormat.h"
 
+#include <twinmcs/bench/SignalInterruption.h>
+#include <twinmcs/model/Version.h>
+
 #include <ompl/base/PlannerStatus.h>
 #include <ompl/config.h>
 #include <ompl/tools/benchmark/MachineSpecs.h>
@@ -21,6 +24,9 @@ namespace twinmcs
     namespace
     {
         using Status = ompl::base::PlannerStatus;
+
+        const char *const kVersionProperty = "twinmcs_version TEXT";
+        const char *const kInterruptedProperty = "interrupted_by TEXT";
 
         bool isOneWord(const std::string &text)
         {
@@ -112,6 +118,7 @@ namespace twinmcs
                                                  : std::to_string(OMPL_MAJOR_VERSION) + "." +
                                                        std::to_string(OMPL_MINOR_VERSION) + "." +
                                                        std::to_string(OMPL_PATCH_VERSION);
+        header.twinmcsVersion = version();
         header.host = ompl::machine::getHostname();
         header.cpuInfo = ompl::machine::getCPUInfo();
         header.startTime = ompl::time::as_string(ompl::time::now());
@@ -124,6 +131,9 @@ namespace twinmcs
         if (!isOneWord(header_.omplVersion))
             throw ompl::Exception("BenchmarkLogWriter", "the OMPL version must be one word, got '" +
                                                             header_.omplVersion + "'");
+        if (!header_.twinmcsVersion.empty() && !isOneWord(header_.twinmcsVersion))
+            throw ompl::Exception("BenchmarkLogWriter", "the twinmcs version must be one word, got '" +
+                                                            header_.twinmcsVersion + "'");
         if (!isOneWord(header_.host))
             throw ompl::Exception("BenchmarkLogWriter", "the host name must be one word, got '" + header_.host + "'");
         if (!std::isfinite(header_.timeLimit) || header_.timeLimit <= 0.0)
@@ -148,17 +158,28 @@ namespace twinmcs
     }
 
     std::string BenchmarkLogWriter::experiment(const std::string &name, const std::vector<RunRecord> &records,
-                                               const std::map<std::string, std::string> &properties) const
+                                               const std::map<std::string, std::string> &given) const
     {
         if (!isOneWord(name))
             throw ompl::Exception("BenchmarkLogWriter", "the experiment name must be one word, got '" + name + "'");
         if (records.empty())
             throw ompl::Exception("BenchmarkLogWriter", "experiment '" + name + "' has no runs");
         static const std::regex kPropertyKey("[A-Za-z0-9_]+ [A-Za-z0-9_()]+");
-        for (const auto &[key, value] : properties)
+        for (const auto &[key, value] : given)
             if (!std::regex_match(key, kPropertyKey) || value.find('\n') != std::string::npos)
                 throw ompl::Exception("BenchmarkLogWriter", "experiment property '" + key +
                                                                 "' must be 'name TYPE' with a one-line value");
+        // The header's properties first: the property lines are in the order written.
+        std::vector<std::pair<std::string, std::string>> properties;
+        if (!header_.twinmcsVersion.empty())
+            properties.emplace_back(kVersionProperty, header_.twinmcsVersion);
+        if (header_.interruptedBy != 0)
+            properties.emplace_back(kInterruptedProperty, signalName(header_.interruptedBy));
+        for (const auto &property : properties)
+            if (given.count(property.first) > 0)
+                throw ompl::Exception("BenchmarkLogWriter",
+                                      "experiment property '" + property.first + "' is the header's to give");
+        properties.insert(properties.end(), given.begin(), given.end());
 
         // The planner blocks: (scenario, planner) in the order of first appearance.
         std::vector<std::pair<std::string, std::string>> blocks;
@@ -182,7 +203,12 @@ namespace twinmcs
             out << key << " = " << value << "\n";
         out << "Running on " << header_.host << "\n";
         out << "Starting at " << header_.startTime << "\n";
-        out << "<<<|\n" << header_.setup << "|>>>\n";
+        out << "<<<|\n";
+        if (header_.interruptedBy != 0)
+            out << "INCOMPLETE: the bench was interrupted by " << signalName(header_.interruptedBy)
+                << " before all its runs finished; this experiment holds the " << records.size()
+                << " run(s) of it that did.\n";
+        out << header_.setup << "|>>>\n";
         out << "<<<|\n" << header_.cpuInfo << "|>>>\n";
         out << header_.firstSeed << " is the random seed\n";
         out << formatShortest(header_.timeLimit) << " seconds per run\n";

@@ -32,7 +32,8 @@ namespace twinmcs
         }
     }  // namespace
 
-    RunTable::RunTable(std::vector<RunRecord> records) : records_(std::move(records))
+    RunTable::RunTable(std::vector<RunRecord> records, std::size_t pairColumnGroups)
+      : records_(std::move(records)), pairGroups_(pairColumnGroups)
     {
         for (const RunRecord &record : records_)
             pairGroups_ = std::max(pairGroups_, record.outcome().pairs.size());

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <csignal>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -246,4 +247,28 @@ BOOST_AUTO_TEST_CASE(an_empty_bench_still_has_the_tables)
     const std::string text = BenchReport({}, {}).markdown();
     BOOST_TEST(text.find("## Table 1") != std::string::npos);
     BOOST_TEST(rowOf(text, "## Table 2", "MCS (twin-mcs)").find("not run (paper 17)") != std::string::npos);
+}
+
+BOOST_AUTO_TEST_CASE(an_interrupted_bench_says_so_at_the_top)
+{
+    BenchReportContext context;
+    context.host = "hostA";
+    context.startTime = "2024-01-02 03:04:05";
+    context.version = "1.2.3";
+    context.omplVersion = "1.5.2";
+    context.interruptedBy = SIGINT;
+    context.plannedRuns = 12;
+    const std::string text = BenchReport(handMadeRuns(), context).markdown();
+    const std::string top = "# twinmcs bench report\n\n**Incomplete: this bench was interrupted by SIGINT.** 7 of 12 "
+                            "runs finished; the report, runs.csv and benchmark.log hold those only.";
+    BOOST_TEST(text.rfind(top, 0) == 0, text.substr(0, 300));
+    BOOST_TEST(text.find("The 5 other run(s) were stopped while running or never started") != std::string::npos);
+    BOOST_TEST(text.find("Started 2024-01-02 03:04:05 on `hostA`. twinmcs 1.2.3, OMPL 1.5.2. 7 runs:") !=
+               std::string::npos);
+    // A bench that ran to the end says nothing of the kind; nor does one with no runs at all.
+    context.interruptedBy = 0;
+    BOOST_TEST(BenchReport(handMadeRuns(), context).markdown().find("Incomplete") == std::string::npos);
+    context.interruptedBy = SIGTERM;
+    BOOST_TEST(BenchReport({}, context).markdown().find("interrupted by SIGTERM.** 0 of 12 runs finished") !=
+               std::string::npos);
 }

@@ -8,6 +8,7 @@
 
 #include <ompl/util/Exception.h>
 
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -273,4 +274,61 @@ BOOST_AUTO_TEST_CASE(ompl_benchmark_statistics_loads_every_run)
     std::getline(in, result);
     // 5 runs, of which the crash and the timeout have no pair figures; 3 planner blocks; one run with the times.
     BOOST_TEST(result == "5 2 3 OMPL 1.5.2 1 0.1875");
+}
+
+BOOST_AUTO_TEST_CASE(the_twinmcs_version_and_an_interruption_are_experiment_properties)
+{
+    BenchmarkLogHeader header = testHeader();
+    header.twinmcsVersion = "1.2.3";
+    header.interruptedBy = SIGINT;
+    const BenchmarkLogWriter writer(header, testConfigs());
+    const std::vector<std::string> text =
+        lines(writer.experiment("e", firstScenarioRuns(), {{"obstacles INTEGER", "8"}}));
+    BOOST_TEST(text[0] == "OMPL version 1.5.2");
+    BOOST_TEST(text[2] == "3 experiment properties");
+    BOOST_TEST(text[3] == "twinmcs_version TEXT = 1.2.3");
+    BOOST_TEST(text[4] == "interrupted_by TEXT = SIGINT");
+    BOOST_TEST(text[5] == "obstacles INTEGER = 8");
+    BOOST_TEST(text[8] == "<<<|");
+    BOOST_TEST(text[9].rfind("INCOMPLETE: the bench was interrupted by SIGINT", 0) == 0, text[9]);
+    BOOST_TEST(text[9].find("holds the 4 run(s)") != std::string::npos, text[9]);
+    BOOST_TEST(text[10] == "two scenarios");
+
+    // The header's properties are its own; a bad version is refused.
+    BOOST_CHECK_THROW(writer.experiment("e", testRuns(), {{"twinmcs_version TEXT", "9"}}), ompl::Exception);
+    BOOST_CHECK_THROW(writer.experiment("e", testRuns(), {{"interrupted_by TEXT", "SIGHUP"}}), ompl::Exception);
+    BenchmarkLogHeader spaced = testHeader();
+    spaced.twinmcsVersion = "1.2 beta";
+    BOOST_CHECK_THROW(BenchmarkLogWriter(spaced, testConfigs()), ompl::Exception);
+    BOOST_TEST(!BenchmarkLogHeader::forThisMachine().twinmcsVersion.empty());
+}
+
+BOOST_AUTO_TEST_CASE(ompl_benchmark_statistics_reads_the_twinmcs_version)
+{
+    if (!std::filesystem::exists(kStatistics))
+    {
+        BOOST_TEST_MESSAGE("skipped: " << kStatistics << " is absent (Debian package ompl-demos)");
+        return;
+    }
+    const TempDir dir("bench-log");
+    BenchmarkLogHeader header = testHeader();
+    header.twinmcsVersion = "1.2.3";
+    header.interruptedBy = SIGTERM;
+    {
+        const BenchmarkLogWriter writer(header, testConfigs());
+        std::ofstream(dir.file("benchmark.log")) << writer.experiment("all", testRuns());
+    }
+    const std::string db = dir.file("out.db");
+    const std::string load = std::string(kStatistics) + " '" + dir.file("benchmark.log") + "' -d '" + db + "' > '" +
+                             dir.file("load.txt") + "' 2>&1";
+    BOOST_TEST_REQUIRE(std::system(load.c_str()) == 0);
+    const std::string query = "python3 -c \"import sqlite3, sys; c = sqlite3.connect(sys.argv[1]); "
+                              "print(*c.execute('select version, twinmcs_version, interrupted_by, "
+                              "substr(setup, 1, 11), (select count(*) from runs) from experiments').fetchone())\" '" +
+                              db + "' > '" + dir.file("query.txt") + "'";
+    BOOST_TEST_REQUIRE(std::system(query.c_str()) == 0);
+    std::ifstream in(dir.file("query.txt"));
+    std::string result;
+    std::getline(in, result);
+    BOOST_TEST(result == "OMPL 1.5.2 1.2.3 SIGTERM INCOMPLETE: 5");
 }

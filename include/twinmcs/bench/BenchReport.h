@@ -3,6 +3,7 @@
 
 #include <twinmcs/bench/RunRecord.h>
 
+#include <cstddef>
 #include <string>
 #include <utility>
 #include <vector>
@@ -20,6 +21,18 @@ namespace twinmcs
         std::string startTime;
         /** Parallel runs (--jobs). */
         unsigned jobs{1};
+        /** The version of twinmcs that ran the bench (twinmcs::version()); may be empty. */
+        std::string version;
+        /** The version of OMPL it ran on, e.g. "1.5.2"; may be empty. */
+        std::string omplVersion;
+        /**
+         * The signal that interrupted the bench before all its runs finished (e.g. SIGINT), or 0 if it ran them
+         * all. When not 0, the report says at its top that the bench was interrupted, by which signal, and how
+         * many of plannedRuns runs finished (the records).
+         */
+        int interruptedBy{0};
+        /** The runs the bench was to make (scenarios x planners x seeds); read when interruptedBy is not 0. */
+        std::size_t plannedRuns{0};
         /** The figure files written next to the report (file name, caption), in order. */
         std::vector<std::pair<std::string, std::string>> figures;
     };
@@ -27,6 +40,9 @@ namespace twinmcs
     /**
      * report.md: the summary of a bench in Markdown.
      *
+     * - At the top, for an interrupted bench (BenchReportContext::interruptedBy), that it is incomplete: the
+     *   signal, and how many of the planned runs finished; everything below covers those runs only.
+     * - When and where it ran, with the twinmcs and OMPL versions, and its command.
      * - Per scenario (in the records' order) and planner: the outcomes, the success rate (exact plans that
      *   PlanValidator accepted, RunRecord::succeeded()), planning time over all runs (s), the time to the
      *   first exact plan (RunOutcome::firstExactTime, s) over the successful runs that report it, and per pair

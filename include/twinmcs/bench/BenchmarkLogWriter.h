@@ -13,8 +13,14 @@ namespace twinmcs
     /** What the header of an experiment in OMPL's benchmark log says about the machine and the bench. */
     struct BenchmarkLogHeader
     {
-        /** OMPL's version, e.g. "1.5.2" (one word). */
+        /** OMPL's version, e.g. "1.5.2" (one word): the log's "OMPL version" line, which Planner Arena reads. */
         std::string omplVersion;
+        /**
+         * The version of twinmcs that ran the bench (twinmcs::version(), one word), written as the experiment
+         * property `twinmcs_version TEXT` (a column of ompl_benchmark_statistics' experiments table); empty: not
+         * written.
+         */
+        std::string twinmcsVersion;
         /** The machine's host name (one word). */
         std::string host;
         /** The CPU description (OMPL's machine::getCPUInfo(), i.e. lscpu's output); may be empty. */
@@ -31,11 +37,17 @@ namespace twinmcs
         unsigned long runCount{1};
         /** Free text for the experiment's setup block: the command, the scenarios, what the columns mean. */
         std::string setup;
+        /**
+         * The signal that interrupted the bench before all its runs finished (e.g. SIGINT), or 0 (default) if it
+         * ran them all. When not 0, every experiment says so: the property `interrupted_by TEXT` (the signal's
+         * name, signalName()) and a first line of the setup block starting "INCOMPLETE:".
+         */
+        int interruptedBy{0};
 
         /**
          * A header for this machine, now: OMPL's version (from OMPL_MAJOR/MINOR/PATCH_VERSION, as Debian's
-         * build leaves OMPL_VERSION empty), OMPL's machine::getHostname() and machine::getCPUInfo(), and the
-         * current local time; the other fields keep their defaults.
+         * build leaves OMPL_VERSION empty), twinmcs::version(), OMPL's machine::getHostname() and
+         * machine::getCPUInfo(), and the current local time; the other fields keep their defaults.
          */
         static BenchmarkLogHeader forThisMachine();
     };
@@ -62,18 +74,22 @@ namespace twinmcs
     {
     public:
         /**
-         * @throws ompl::Exception if the version or host name is empty or not one word, the time limit is not
-         *         finite and positive, the memory limit is negative or not finite, runCount is 0, or the setup or CPU text has a line that
-         *         starts with "|>>>" (the end marker of OMPL's text blocks).
+         * @throws ompl::Exception if the OMPL version or host name is empty or not one word, the twinmcs version
+         *         is not one word (when given), the time limit is not finite and positive, the memory limit is
+         *         negative or not finite, runCount is 0, or the setup or CPU text has a line that starts with
+         *         "|>>>" (the end marker of OMPL's text blocks).
          */
         BenchmarkLogWriter(BenchmarkLogHeader header, std::vector<PlannerConfig> configs);
 
         /**
          * One experiment named `name` with every record.
          * @param properties experiment properties, "name TYPE" -> value (OMPL's Benchmark::addExperimentParameter
-         *        layout; name one word of [A-Za-z0-9_], TYPE an SQL type such as INTEGER, REAL, BOOLEAN).
+         *        layout; name one word of [A-Za-z0-9_], TYPE an SQL type such as INTEGER, REAL, BOOLEAN, TEXT),
+         *        written after `twinmcs_version TEXT` (when the header has a twinmcs version) and
+         *        `interrupted_by TEXT` (when the header says the bench was interrupted), in key order.
          * @throws ompl::Exception if `name` is empty or not one word, there are no records, a property key is
-         *         malformed, or a record's (scenario, planner) has no PlannerConfig.
+         *         malformed or is one of those the header gives, or a record's (scenario, planner) has no
+         *         PlannerConfig.
          */
         std::string experiment(const std::string &name, const std::vector<RunRecord> &records,
                                const std::map<std::string, std::string> &properties = {}) const;
