@@ -2,15 +2,18 @@
 #include "Commands.h"
 
 #include <twinmcs/bench/BenchFigures.h>
+#include <twinmcs/bench/BenchOutputFolder.h>
 #include <twinmcs/bench/BenchReport.h>
 #include <twinmcs/bench/BenchRunner.h>
 #include <twinmcs/bench/BenchmarkLogWriter.h>
 #include <twinmcs/bench/PlannerConfig.h>
 #include <twinmcs/bench/RunTable.h>
+#include <twinmcs/bench/SignalInterruption.h>
 #include <twinmcs/io/AtomicFile.h>
 #include <twinmcs/io/ScenarioError.h>
 #include <twinmcs/io/ScenarioLoader.h>
 #include <twinmcs/planners/PlannerRegistry.h>
+#include <twinmcs/model/Version.h>
 #include <twinmcs/planners/ScenarioSetup.h>
 
 #include <ompl/util/Console.h>
@@ -23,7 +26,6 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
-#include <set>
 #include <sstream>
 #include <unistd.h>
 
@@ -49,28 +51,67 @@ namespace twinmcs
             unsigned long iterations{0};
             double memoryLimitMb{4096.0};
             double killAfter{0.0};
+            bool force{false};
         };
 
+        // The most seeds and parallel jobs a bench takes.
+        constexpr long long kMostSeeds = 1'000'000;
+        constexpr long long kMostJobs = 1024;
+
+        const char *const kUsage =
+            "Usage: twinmcs bench --scenarios FILE... --planners NAME,NAME... [--seeds N] [--time-limit S] [--jobs J]\n"
+            "                     [--param [PLANNER:]KEY=VALUE]... [--iterations N] [--memory-limit MB]\n"
+            "                     [--kill-after S] [--force] --out DIR\n"
+            "\n"
+            "Runs every planner on every scenario with seeds 1..N, each run a child process 'twinmcs plan', at most J\n"
+            "at once, and writes in DIR: runs.csv, report.md, benchmark.log and experiments/<scenario>.log (OMPL's\n"
+            "benchmark log), the figures figNN-*.png, and each run's logs/<run>.log and plans/<run>.json.\n"
+            "DIR must be new or empty; --force first removes those files of an earlier bench from it, and nothing\n"
+            "else. SIGINT or SIGTERM stops the running runs (SIGTERM, then SIGKILL after 3 s) and writes the files\n"
+            "for the runs that finished, marked incomplete.\n"
+            "\n"
+            "Exit status: 0 when every run was made (failed runs are data), 2 for bad input (nothing is written),\n"
+            "1 if the bench cannot write its files, 130 after SIGINT, 143 after SIGTERM.\n";
+
+        std::string numberText(double value)
+        {
+            std::ostringstream out;
+            out << value;
+            return out.str();
+        }
+
+        // --planners: each value a comma-separated list (several values join as one list, so that an unquoted
+        // "a, b" reads as "a,b"); names trimmed, in either case, resolved to their registered spelling.
         std::vector<std::string> splitPlanners(const std::vector<std::string> &lists)
         {
-            std::vector<std::string> names;
+            std::string joined;
             for (const std::string &list : lists)
             {
-                std::stringstream in(list);
-                for (std::string name; std::getline(in, name, ',');)
-                {
-                    if (name.empty())
-                        throw po::error("--planners has an empty name in '" + list + "'");
-                    if (std::find(names.begin(), names.end(), name) != names.end())
-                        throw po::error("--planners names '" + name + "' twice");
-                    PlannerRegistry::builtIn().find(name);
-                    names.push_back(name);
-                }
-                if (!list.empty() && list.back() == ',')
-                    throw po::error("--planners has an empty name in '" + list + "'");
+                const bool separated = joined.empty() || joined.back() == ',' || (!list.empty() && list.front() == ',');
+                joined += (separated ? "" : ",") + list;
             }
-            if (names.empty())
+            if (joined.find_first_not_of(" \t") == std::string::npos)
                 throw po::error("--planners needs at least one planner name");
+            std::vector<std::string> names, given;
+            for (std::size_t from = 0, comma = 0; comma != std::string::npos; from = comma + 1)
+            {
+                comma = joined.find(',', from);
+                const std::string piece = joined.substr(from, comma == std::string::npos ? comma : comma - from);
+                const auto first = piece.find_first_not_of(" \t");
+                if (first == std::string::npos)
+                    throw po::error("--planners has an empty name in '" + joined + "'");
+                const std::string name = piece.substr(first, piece.find_last_not_of(" \t") - first + 1);
+                const std::string &registered = PlannerRegistry::builtIn().find(name).name;
+                const auto twice = std::find(names.begin(), names.end(), registered);
+                if (twice != names.end())
+                {
+                    const std::string &before = given[static_cast<std::size_t>(twice - names.begin())];
+                    throw po::error("--planners names '" + registered + "' twice" +
+                                    (before == name ? std::string() : " (as '" + before + "' and '" + name + "')"));
+                }
+                names.push_back(registered);
+                given.push_back(name);
+            }
             return names;
         }
 
@@ -91,9 +132,13 @@ namespace twinmcs
                 {
                     const std::string planner = key.substr(0, colon);
                     key = key.substr(colon + 1);
-                    if (std::find(planners.begin(), planners.end(), planner) == planners.end())
+                    // Spelled as --planners may spell it: trimmed, in either case.
+                    const std::string registered = PlannerRegistry::builtIn().contains(planner)
+                                                       ? PlannerRegistry::builtIn().find(planner).name
+                                                       : planner;
+                    if (std::find(planners.begin(), planners.end(), registered) == planners.end())
                         throw po::error("--param '" + p + "' names planner '" + planner + "', which is not in --planners");
-                    targets = {planner};
+                    targets = {registered};
                 }
                 if (key.empty())
                     throw po::error("--param needs [PLANNER:]KEY=VALUE, got '" + p + "'");
@@ -108,17 +153,17 @@ namespace twinmcs
             BenchArguments a;
             std::vector<std::string> planners, params;
             long long seeds = 10, jobs = 1, iterations = 0;
-            po::options_description options(
-                "twinmcs bench --scenarios FILE... --planners NAME,NAME... [--seeds N] [--time-limit S] [--jobs J] "
-                "--out DIR");
+            po::options_description options("Options");
             options.add_options()("help,h", "show this help")(
                 "scenarios", po::value(&a.scenarioFiles)->multitoken()->required(), "scenario files")(
                 "planners", po::value(&planners)->multitoken()->composing()->required(),
-                "comma-separated planner names (see 'twinmcs planners')")(
+                "comma-separated planner names, in either case (see 'twinmcs planners')")(
                 "seeds", po::value(&seeds)->default_value(10), "seeds 1..N per planner and scenario")(
                 "time-limit", po::value(&a.timeLimit)->default_value(10.0), "time limit of each run, s")(
-                "jobs", po::value(&jobs)->default_value(1), "runs at once (child processes)")(
-                "out", po::value(&a.out)->required(), "output directory")(
+                "jobs", po::value(&jobs)->default_value(1), "runs at once (child processes, 1 to 1024)")(
+                "out", po::value(&a.out)->required(), "output directory: new, empty, or with --force")(
+                "force", po::bool_switch(&a.force),
+                "first remove from a non-empty --out the files an earlier bench wrote there (nothing else)")(
                 "param", po::value(&params)->composing(),
                 "[PLANNER:]KEY=VALUE: a declared planner parameter for PLANNER, or for every planner (repeatable)")(
                 "iterations", po::value(&iterations)->default_value(0),
@@ -132,23 +177,26 @@ namespace twinmcs
             po::store(po::command_line_parser(args).options(options).positional(noPositional).run(), vm);
             if (vm.count("help"))
             {
-                std::cout << options << "\n";
+                std::cout << kUsage << "\n" << options << "\n";
                 help = true;
                 return a;
             }
             po::notify(vm);
-            if (seeds < 1)
-                throw po::error("--seeds must be at least 1, got " + std::to_string(seeds));
-            if (jobs < 1 || jobs > 1024)
-                throw po::error("--jobs must be 1 to 1024, got " + std::to_string(jobs));
+            if (seeds < 1 || seeds > kMostSeeds)
+                throw po::error("--seeds must be 1 to " + std::to_string(kMostSeeds) + ", got '" +
+                                std::to_string(seeds) + "'");
+            if (jobs < 1 || jobs > kMostJobs)
+                throw po::error("--jobs must be 1 to " + std::to_string(kMostJobs) + ", got '" + std::to_string(jobs) +
+                                "'");
             if (iterations < 0)
-                throw po::error("--iterations must be >= 0, got " + std::to_string(iterations));
+                throw po::error("--iterations must be >= 0, got '" + std::to_string(iterations) + "'");
             if (!std::isfinite(a.timeLimit) || a.timeLimit <= 0.0)
-                throw po::error("--time-limit must be positive, got " + std::to_string(a.timeLimit));
+                throw po::error("--time-limit must be positive, got '" + numberText(a.timeLimit) + "'");
             if (!std::isfinite(a.memoryLimitMb) || a.memoryLimitMb < 0.0)
-                throw po::error("--memory-limit must be >= 0, got " + std::to_string(a.memoryLimitMb));
+                throw po::error("--memory-limit must be >= 0, got '" + numberText(a.memoryLimitMb) + "'");
             if (!std::isfinite(a.killAfter) || a.killAfter < 0.0 || (a.killAfter > 0.0 && a.killAfter < a.timeLimit))
-                throw po::error("--kill-after must be 0 or at least the time limit, got " + std::to_string(a.killAfter));
+                throw po::error("--kill-after must be 0 or at least the time limit, got '" + numberText(a.killAfter) +
+                                "'");
             if (a.out.empty())
                 throw po::error("--out needs a directory");
             if (fs::exists(a.out) && !fs::is_directory(a.out))
@@ -172,18 +220,11 @@ namespace twinmcs
             return quoted + "'";
         }
 
-        std::string formatMegabytes(double mb)
-        {
-            std::ostringstream out;
-            out << mb;
-            return out.str();
-        }
-
         std::string setupText(const BenchArguments &a, const std::vector<Scenario> &scenarios,
                               const std::string &command, const std::vector<std::size_t> &which)
         {
             std::ostringstream out;
-            out << "twinmcs bench: every planner on every scenario with seeds 1.." << a.seeds
+            out << "twinmcs " << version() << " bench: every planner on every scenario with seeds 1.." << a.seeds
                 << ", each run a child process 'twinmcs plan' (planning_time is its 'time').\n";
             out << "Command: " << command << "\n";
             out << "Scenarios:\n";
@@ -197,7 +238,7 @@ namespace twinmcs
             out << "Time limit " << a.timeLimit << " s per run; a run still going after "
                 << (a.killAfter > 0.0 ? a.killAfter : 2.0 * a.timeLimit + 30.0)
                 << " s is killed and counted as a timeout. Memory limit: "
-                << (a.memoryLimitMb > 0.0 ? formatMegabytes(a.memoryLimitMb) + " MB address space (RLIMIT_AS)" : "none")
+                << (a.memoryLimitMb > 0.0 ? numberText(a.memoryLimitMb) + " MB address space (RLIMIT_AS)" : "none")
                 << ".\n";
             if (a.iterations > 0)
                 out << "Iteration budget: " << a.iterations << " per run (--iterations).\n";
@@ -251,6 +292,11 @@ namespace twinmcs
                                                         params == a.params.end() ? Params{} : params->second));
                 }
             }
+            // Last, so that a bad command line is reported first: an earlier bench's files would mix into this one's.
+            if (!a.force && !BenchOutputFolder(a.out).empty())
+                throw po::error("--out '" + a.out +
+                                "' is not empty; use --force to remove the files of an earlier bench from it first "
+                                "(nothing else is removed)");
         }
         catch (const po::error &e)
         {
@@ -262,6 +308,26 @@ namespace twinmcs
             // An unreadable scenario, an unknown planner or parameter, or a value a planner refuses.
             std::cerr << "twinmcs bench: " << e.what() << "\n";
             return kExitUsage;
+        }
+
+        // From here on SIGINT and SIGTERM stop the runs, and the files are written for those that finished.
+        const SignalInterruption interruption;
+        if (a.force)
+        {
+            try
+            {
+                const BenchOutputFolder folder(a.out);
+                const std::size_t removed = folder.removeOwned();
+                const std::size_t kept = folder.foreignEntries().size();
+                std::cerr << "twinmcs bench: --force: removed " << removed << " file(s) of an earlier bench from '"
+                          << a.out << "'; " << kept << " other entr" << (kept == 1 ? "y" : "ies")
+                          << " left alone (nothing is removed that the bench does not write)\n";
+            }
+            catch (const std::exception &e)
+            {
+                std::cerr << "twinmcs bench: --force: " << e.what() << "\n";
+                return kExitUsage;
+            }
         }
 
         std::string command = "twinmcs bench";
@@ -303,27 +369,38 @@ namespace twinmcs
             options.memoryLimitMb = a.memoryLimitMb;
             options.progress = &std::cerr;
             options.progressIsTerminal = ::isatty(STDERR_FILENO) != 0;
+            options.stopRequested = [&interruption] { return interruption.signal(); };
             const BenchRunner runner(scenarios, options);
             const std::vector<RunRecord> records = runner.run(specs);
+            // Interrupted: stopped before every run finished (a signal after the last one changes only the exit).
+            const int interruptedBy = records.size() < specs.size() ? interruption.signal() : 0;
+            header.interruptedBy = interruptedBy;
 
             // Figures and tables first, the report (which links the figures) last; each file is atomic.
             const BenchFigures figures(records);
             figures.write(a.out);
-            writeFileAtomically((fs::path(a.out) / "runs.csv").string(), RunTable(records).csv(), "twinmcs bench");
+            std::size_t pairs = 0;
+            for (const Scenario &s : scenarios)
+                pairs = std::max(pairs, s.pairs().size());
+            writeFileAtomically((fs::path(a.out) / "runs.csv").string(), RunTable(records, pairs).csv(),
+                                "twinmcs bench");
 
             std::vector<std::size_t> all(scenarios.size());
             for (std::size_t k = 0; k < all.size(); ++k)
                 all[k] = k;
-            header.setup = setupText(a, scenarios, command, all);
-            const BenchmarkLogWriter combined(header, configs);
-            writeFileAtomically((fs::path(a.out) / "benchmark.log").string(),
-                                combined.experiment("twinmcs-bench", records,
-                                                    {{"scenarios INTEGER", std::to_string(scenarios.size())}}),
-                                "twinmcs bench");
+            // OMPL's log format has no experiment without runs: a bench stopped before any run ended writes none.
+            if (!records.empty())
+            {
+                header.setup = setupText(a, scenarios, command, all);
+                const BenchmarkLogWriter combined(header, configs);
+                writeFileAtomically((fs::path(a.out) / "benchmark.log").string(),
+                                    combined.experiment("twinmcs-bench", records,
+                                                        {{"scenarios INTEGER", std::to_string(scenarios.size())}}),
+                                    "twinmcs bench");
+            }
             // One experiment per scenario, one file each (ompl_benchmark_statistics reads one experiment per file).
             const fs::path experiments = fs::path(a.out) / "experiments";
             fs::create_directories(experiments);
-            std::set<std::string> written;
             for (std::size_t k = 0; k < scenarios.size(); ++k)
             {
                 const Scenario &s = scenarios[k];
@@ -331,27 +408,27 @@ namespace twinmcs
                 for (const RunRecord &record : records)
                     if (record.spec().scenario == s.name())
                         runs.push_back(record);
+                if (runs.empty())
+                    continue;
                 header.setup = setupText(a, scenarios, command, {k});
                 const BenchmarkLogWriter writer(header, configs);
-                const std::string file = s.name() + ".log";
-                writeFileAtomically((experiments / file).string(),
+                writeFileAtomically((experiments / (s.name() + ".log")).string(),
                                     writer.experiment(s.name(), runs,
                                                       {{"obstacles INTEGER", std::to_string(s.obstacles().size())},
                                                        {"pairs INTEGER", std::to_string(s.pairs().size())},
                                                        {"dynamic BOOLEAN", s.hasMovingObstacles() ? "1" : "0"}}),
                                     "twinmcs bench");
-                written.insert(file);
             }
-            // Experiments of scenarios that an earlier bench into the same directory ran are not this bench's.
-            for (const fs::directory_entry &entry : fs::directory_iterator(experiments))
-                if (entry.path().extension() == ".log" && written.count(entry.path().filename().string()) == 0)
-                    fs::remove(entry.path());
 
             BenchReportContext context;
             context.command = command;
             context.host = header.host;
             context.startTime = header.startTime;
             context.jobs = a.jobs;
+            context.version = header.twinmcsVersion;
+            context.omplVersion = header.omplVersion;
+            context.interruptedBy = interruptedBy;
+            context.plannedRuns = specs.size();
             for (const BenchFigure &figure : figures.figures())
                 context.figures.emplace_back(figure.file, figure.caption);
             writeFileAtomically((fs::path(a.out) / "report.md").string(),
@@ -359,16 +436,22 @@ namespace twinmcs
 
             const auto successes =
                 std::count_if(records.begin(), records.end(), [](const RunRecord &r) { return r.succeeded(); });
-            std::cerr << "twinmcs bench: " << successes << " of " << records.size() << " runs succeeded ("
-                      << joinedNames(a.planners) << "); wrote " << a.out
-                      << "/{benchmark.log,runs.csv,report.md}, " << figures.figures().size()
-                      << " figure(s), experiments/, logs/ and plans/\n";
+            if (interruptedBy != 0)
+                std::cerr << "twinmcs bench: interrupted by " << signalName(interruptedBy) << ": "
+                          << records.size() << " of " << specs.size() << " runs finished, " << successes
+                          << " succeeded; wrote " << a.out << "/{runs.csv,report.md"
+                          << (records.empty() ? "" : ",benchmark.log") << "} for those, marked incomplete\n";
+            else
+                std::cerr << "twinmcs bench: " << successes << " of " << records.size() << " runs succeeded ("
+                          << joinedNames(a.planners) << "); wrote " << a.out
+                          << "/{benchmark.log,runs.csv,report.md}, " << figures.figures().size()
+                          << " figure(s), experiments/, logs/ and plans/\n";
         }
         catch (const std::exception &e)
         {
             std::cerr << "twinmcs bench: " << e.what() << "\n";
             return kExitFailure;
         }
-        return kExitOk;
+        return interruption.interrupted() ? exitStatusForSignal(interruption.signal()) : kExitOk;
     }
 }  // namespace twinmcs

@@ -7,3 +7,5 @@ twinmcs_add_test(test_bench_figures SOURCES test_bench_figures.cpp LIBS twinmcs_
 twinmcs_add_test(test_bench_runner SOURCES test_bench_runner.cpp LIBS twinmcs_bench)
 twinmcs_add_test(test_bench_output_folder SOURCES test_bench_output_folder.cpp LIBS twinmcs_bench)
 twinmcs_add_test(test_bench_signal_interruption SOURCES test_signal_interruption.cpp LIBS twinmcs_bench)
+# Signals a real bench ($TWINMCS_CLI) while its runs are going.
+twinmcs_add_test(test_bench_interruption SOURCES test_bench_interruption.cpp LIBS twinmcs_bench)

@@ -7,6 +7,7 @@
 #include <boost/filesystem.hpp>
 
 #include <algorithm>
+#include <fstream>
 #include <sstream>
 #include <string>
 #include <unistd.h>
@@ -74,6 +75,27 @@ namespace
             out += "\n";
         }
         return out;
+    }
+
+    // The names in `directory` (boost::filesystem), sorted; empty if it does not exist.
+    std::vector<std::string> namesIn(const std::string &directory)
+    {
+        std::vector<std::string> names;
+        if (fs::exists(directory))
+            for (const fs::directory_entry &entry : fs::directory_iterator(directory))
+                names.push_back(entry.path().filename().string());
+        std::sort(names.begin(), names.end());
+        return names;
+    }
+
+    // Every file and folder under `directory`, relative to it, sorted.
+    std::vector<std::string> treeOf(const std::string &directory)
+    {
+        std::vector<std::string> files;
+        for (fs::recursive_directory_iterator it(directory), end; it != end; ++it)
+            files.push_back(fs::relative(it->path(), directory).string());
+        std::sort(files.begin(), files.end());
+        return files;
     }
 }  // namespace
 
@@ -197,4 +219,101 @@ BOOST_AUTO_TEST_CASE(bad_input_exits_2_and_writes_nothing)
         BOOST_TEST(std::count(text.begin(), text.end(), '\n') == 1, text);
         BOOST_TEST(!fs::exists(out), args);
     }
+}
+
+BOOST_AUTO_TEST_CASE(a_non_empty_out_is_refused_unless_forced_and_force_removes_only_the_benchs_files)
+{
+    const CliRunner cli;
+    const Scratch scratch("bench-force");
+    const std::string out = scratch.file("out"), message = scratch.file("message.txt");
+    const std::string bench = "bench --scenarios scenarios/open.yaml --planners rrtconnect --time-limit 10 --out '" +
+                              out + "'";
+    BOOST_TEST_REQUIRE(cli.run(bench + " --seeds 2", message) == 0, CliRunner::slurp(message));
+    std::ofstream(out + "/notes.md") << "mine";
+    std::ofstream(out + "/logs/keep.txt") << "mine too";
+    const std::vector<std::string> before = treeOf(out);
+    BOOST_TEST_REQUIRE(std::count(before.begin(), before.end(), "plans/open__rrtconnect__seed2.json") == 1);
+
+    // Refused, before any run: one line naming DIR and --force, exit 2, nothing changed.
+    BOOST_TEST(cli.run(bench + " --seeds 1", message) == 2);
+    const std::string refusal = CliRunner::slurp(message);
+    BOOST_TEST(refusal == "twinmcs bench: --out '" + out +
+                              "' is not empty; use --force to remove the files of an earlier bench from it first "
+                              "(nothing else is removed)\n");
+    BOOST_TEST(treeOf(out) == before, boost::test_tools::per_element());
+
+    // Forced: the earlier bench's files go (no stale seed 2), the others stay.
+    BOOST_TEST_REQUIRE(cli.run(bench + " --seeds 1 --force", message) == 0, CliRunner::slurp(message));
+    BOOST_TEST(CliRunner::slurp(message).find("--force: removed 13 file(s) of an earlier bench") != std::string::npos,
+               CliRunner::slurp(message));
+    BOOST_TEST(CliRunner::slurp(message).find("2 other entries left alone (nothing is removed that the bench does "
+                                              "not write)") != std::string::npos,
+               CliRunner::slurp(message));
+    BOOST_TEST(CliRunner::slurp(out + "/notes.md") == "mine");
+    BOOST_TEST(CliRunner::slurp(out + "/logs/keep.txt") == "mine too");
+    BOOST_TEST(namesIn(out + "/plans") == std::vector<std::string>{"open__rrtconnect__seed1.json"},
+               boost::test_tools::per_element());
+    BOOST_TEST(namesIn(out + "/logs") == (std::vector<std::string>{"keep.txt", "open__rrtconnect__seed1.log"}),
+               boost::test_tools::per_element());
+    BOOST_TEST(split(CliRunner::slurp(out + "/runs.csv"), '\n').size() == 2u);
+    // An empty folder is fine without --force.
+    fs::create_directories(scratch.file("empty"));
+    BOOST_TEST(cli.run("bench --scenarios scenarios/open.yaml --planners rrtconnect --seeds 1 --out '" +
+                       scratch.file("empty") + "'") == 0);
+}
+
+BOOST_AUTO_TEST_CASE(planner_lists_are_trimmed_and_resolved_to_the_registered_names)
+{
+    const CliRunner cli;
+    const Scratch scratch("bench-planners");
+    const std::string message = scratch.file("message.txt");
+    const std::string head = "bench --scenarios scenarios/open.yaml --time-limit 10 ";
+    const std::string out = scratch.file("out");
+    BOOST_TEST_REQUIRE(cli.run(head + "--seeds 1 --planners ' RRTConnect, CS ' --out '" + out + "'", message) == 0,
+                       CliRunner::slurp(message));
+    const std::vector<std::string> rows = split(CliRunner::slurp(out + "/runs.csv"), '\n');
+    BOOST_TEST_REQUIRE(rows.size() == 3u);
+    BOOST_TEST(split(rows[1], ',')[4] == "rrtconnect");
+    BOOST_TEST(split(rows[2], ',')[4] == "cs");
+    BOOST_TEST(fs::exists(out + "/plans/open__rrtconnect__seed1.json"));
+    BOOST_TEST(CliRunner::slurp(out + "/report.md").find("| rrtconnect |") != std::string::npos);
+    // Unquoted, "rrtconnect, cs" is two words; they read as one list.
+    const std::string unquoted = scratch.file("unquoted");
+    BOOST_TEST(cli.run(head + "--seeds 1 --planners rrtconnect, cs --out '" + unquoted + "'", message) == 0,
+               CliRunner::slurp(message));
+    BOOST_TEST(split(CliRunner::slurp(unquoted + "/runs.csv"), '\n').size() == 3u);
+
+    // Refused with one line and nothing written.
+    const std::string never = scratch.file("never");
+    const std::vector<std::pair<std::string, std::string>> refused = {
+        {"--planners rrtconnect,RRTConnect", "--planners names 'rrtconnect' twice (as 'rrtconnect' and 'RRTConnect')"},
+        {"--planners 'cs, cs'", "--planners names 'cs' twice"},
+        {"--planners rrtconnect,nosuchplanner", "unknown planner 'nosuchplanner'; known planners: "},
+        {"--planners 'rrtconnect,,cs'", "--planners has an empty name in 'rrtconnect,,cs'"},
+        {"--planners rrtconnect --seeds -3", "--seeds must be 1 to 1000000, got '-3'"},
+        {"--planners rrtconnect --jobs -2", "--jobs must be 1 to 1024, got '-2'"},
+        {"--planners rrtconnect --param ' RRTConnect:nosuchkey=1'", "nosuchkey"},
+        {"--planners rrtconnect --param rrt:range=5", "names planner 'rrt', which is not in --planners"}};
+    for (const auto &[args, expected] : refused)
+    {
+        BOOST_TEST(cli.run(head + args + " --out '" + never + "'", message) == 2, args);
+        const std::string text = CliRunner::slurp(message);
+        BOOST_TEST(text.rfind("twinmcs bench: ", 0) == 0, text);
+        BOOST_TEST(text.find(expected) != std::string::npos, args << ": " << text);
+        BOOST_TEST(std::count(text.begin(), text.end(), '\n') == 1, text);
+        BOOST_TEST(!fs::exists(never), args);
+    }
+}
+
+BOOST_AUTO_TEST_CASE(help_shows_the_whole_usage)
+{
+    const CliRunner cli;
+    const Scratch scratch("bench-help");
+    BOOST_TEST_REQUIRE(cli.run("bench --help", scratch.file("help.txt")) == 0);
+    const std::string help = CliRunner::slurp(scratch.file("help.txt"));
+    BOOST_TEST(help.rfind("Usage: twinmcs bench --scenarios FILE... --planners NAME,NAME...", 0) == 0, help);
+    for (const std::string option : {"--scenarios", "--planners", "--seeds", "--time-limit", "--jobs", "--out",
+                                     "--force", "--param", "--iterations", "--memory-limit", "--kill-after", "--help"})
+        BOOST_TEST(help.find(option) != std::string::npos, option);
+    BOOST_TEST(help.find("130 after SIGINT, 143 after SIGTERM") != std::string::npos);
 }
