@@ -10,12 +10,16 @@ find_package(Boost 1.74 REQUIRED COMPONENTS program_options unit_test_framework 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(Cairo REQUIRED IMPORTED_TARGET cairo)
 include(TwinmcsOmplTarget)
+# Python: the interpreter for the Python tests (tests/python, tests/schemas), and with TWINMCS_BUILD_PYTHON the
+# headers and pybind11 for the package (python/). Debian's interpreter first: python3-numpy, python3-pytest,
+# python3-jsonschema and pybind11-dev are for it, and a python3 earlier on PATH (a pyenv shim, a virtualenv) may
+# lack them; -DPython3_EXECUTABLE=... overrides.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
 if(TWINMCS_BUILD_PYTHON)
-  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
-    # Debian's interpreter, the one python3-numpy, python3-pytest and pybind11-dev are for (not one that comes
-    # earlier in PATH, such as a pyenv shim).
-    set(Python3_EXECUTABLE /usr/bin/python3)
-  endif()
   find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
   find_package(pybind11 2.6 CONFIG REQUIRED)
+else()
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)
 endif()

@@ -41,3 +41,13 @@ twinmcs_add_example(example_compare_planners compare_planners.cpp scenarios/pape
 twinmcs_example_refuses(example_compare_planners zero_runs "--runs must be 1 to 100000, got 0" --runs 0)
 twinmcs_example_refuses(example_compare_planners runs_not_a_number "the argument ('x') for option '--runs' is invalid"
   scenarios/paper-static-8.yaml x)
+
+# The Python example, run against the package in the build tree.
+if(TWINMCS_BUILD_PYTHON AND TWINMCS_BUILD_TESTS)
+  add_test(NAME example_plan_and_plot_py
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/plan_and_plot.py scenarios/paper-static-10.yaml
+            --out ${CMAKE_CURRENT_BINARY_DIR}/plan_and_plot.png
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(example_plan_and_plot_py PROPERTIES TIMEOUT 120
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;MPLCONFIGDIR=${CMAKE_CURRENT_BINARY_DIR}/matplotlib")
+endif()

@@ -25,7 +25,7 @@ if [ ! -f "$build/CMakeCache.txt" ]; then
   # RelWithDebInfo at -O1 without NDEBUG, so that assert() checks stay on.
   CXX=clang++ cmake -S "$root" -B "$build" -DTWINMCS_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" -DTWINMCS_BUILD_TESTS=OFF -DTWINMCS_BUILD_EXAMPLES=OFF \
-    -DTWINMCS_BUILD_BENCHMARKS=OFF >/dev/null
+    -DTWINMCS_BUILD_BENCHMARKS=OFF -DTWINMCS_BUILD_PYTHON=OFF >/dev/null
 fi
 cmake --build "$build" -j"$jobs" --target "${targets[@]}"
 

@@ -12,7 +12,9 @@ packages=(
   libyaml-cpp-dev nlohmann-json3-dev libcairo2-dev
   libbenchmark-dev
   clang libclang-rt-dev             # clang++ 14, libFuzzer, sanitizer runtimes (scripts/test-asan.sh, fuzz.sh)
-  python3-jsonschema python3-yaml python3-pytest   # tests/schemas/ (test_schemas)
+  python3-dev pybind11-dev python3-numpy           # the Python package (python/)
+  python3-pytest python3-matplotlib                # its tests (tests/python) and example (examples/plan_and_plot.py)
+  python3-jsonschema python3-yaml                  # tests/schemas/ (test_schemas)
   doxygen                           # the API reference (the docs target)
 )
 missing=()

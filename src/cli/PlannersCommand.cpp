@@ -2,14 +2,10 @@
 #include "CommandLine.h"
 #include "Commands.h"
 
+#include <twinmcs/planners/PlannerParameters.h>
 #include <twinmcs/planners/PlannerRegistry.h>
-#include <twinmcs/state_spaces/StickPairStateSpace.h>
-
-#include <ompl/base/SpaceInformation.h>
-#include <ompl/util/Console.h>
 
 #include <iostream>
-#include <memory>
 
 namespace twinmcs
 {
@@ -29,24 +25,15 @@ namespace twinmcs
             std::cerr << "twinmcs planners: " << e.what() << "\n";
             return kExitUsage;
         }
-        // Reading some deprecated parameters (BIT*'s) makes OMPL warn; the listing is not the place for that.
-        ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
-        // A small space so that each planner can be built and asked for its parameters.
-        auto space = std::make_shared<StickPairStateSpace>(20.0, 0.5, 15.0);
-        space->setCenterBounds(0.0, 0.0, 100.0, 100.0);
-        auto si = std::make_shared<ompl::base::SpaceInformation>(space);
-        si->setStateValidityChecker([](const ompl::base::State *) { return true; });
-        si->setup();
         for (const PlannerInfo &info : PlannerRegistry::builtIn().planners())
         {
             std::cout << info.name << "  " << info.description << (info.optimizing ? " [optimising]" : "")
                       << (info.dynamic ? " [moving obstacles]" : "") << "\n";
-            const auto planner = info.make(si);
-            for (const auto &[name, param] : planner->params().getParams())
+            for (const PlannerParameter &param : declaredParameters(info))
             {
-                std::cout << "    " << name << " = " << param->getValue();
-                if (!param->getRangeSuggestion().empty())
-                    std::cout << "  (range " << param->getRangeSuggestion() << ")";
+                std::cout << "    " << param.name << " = " << param.value;
+                if (!param.range.empty())
+                    std::cout << "  (range " << param.range << ")";
                 std::cout << "\n";
             }
         }

@@ -24,7 +24,8 @@ namespace
         "  render SCENARIO [--plan PLAN.json] --out FILE.png|FILE.svg|- [--format png|svg] [--scale S] [--time T]\n"
         "         [--animate [--fps F] [--speed X]] [--frames N]\n"
         "  bench --scenarios FILE... --planners NAME,NAME... [--seeds N] [--time-limit S] [--jobs J]\n"
-        "        [--param [PLANNER:]KEY=VALUE ...] [--iterations N] [--memory-limit MB] [--kill-after S] --out DIR\n"
+        "        [--param [PLANNER:]KEY=VALUE ...] [--iterations N] [--memory-limit MB] [--kill-after S] [--force]\n"
+        "        --out DIR\n"
         "SCENARIO and PLAN.json may be - (standard input, once per command); plan --out - and render --out -\n"
         "write to standard output.\n"
         "Run 'twinmcs <command> --help' for the options of a command.\n";

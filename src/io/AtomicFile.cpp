@@ -5,6 +5,8 @@
 
 #include <atomic>
 #include <cerrno>
+#include <csignal>
+#include <cstdlib>
 #include <cstring>
 #include <fcntl.h>
 #include <unistd.h>
@@ -70,6 +72,8 @@ namespace twinmcs
             ::unlink(temp.c_str());
             throw failure(who, path + ": cannot write: " + std::strerror(error));
         }
+        if (const char *fault = std::getenv("TWINMCS_FAULT_BEFORE_RENAME"); fault != nullptr && base == fault)
+            ::raise(SIGKILL);
         if (::rename(temp.c_str(), path.c_str()) != 0)
         {
             const int error = errno;

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// An interrupted command leaves either the old output file or none, never a truncated one: a bench killed
-// (SIGKILL, with its child runs) in the middle of a second, longer sweep into the same directory leaves the
-// first sweep's outputs byte for byte; a plan command killed while planning leaves the old plan file.
+// An interrupted command leaves either the old output file or none, never a truncated one. A fault injected
+// between writing the temporary file and renaming it (TWINMCS_FAULT_BEFORE_RENAME, twinmcs/io/AtomicFile.h)
+// kills the process there: the old plan file is intact, no new one appears, the complete new content is in the
+// temporary file, and a bench so killed has no report; a plan command killed while planning leaves the old plan.
 #define BOOST_TEST_MODULE atomic_outputs
 #include <boost/test/unit_test.hpp>
 
@@ -12,9 +13,9 @@
 #include <chrono>
 #include <csignal>
 #include <cstdlib>
-#include <map>
 #include <string>
 #include <thread>
+#include <vector>
 
 using namespace twinmcs;
 namespace fs = boost::filesystem;
@@ -27,19 +28,6 @@ namespace
         fs::remove_all(dir);
         fs::create_directories(dir);
         return dir;
-    }
-
-    /** The visible (not dot-) regular files directly in `dir`, with their contents. */
-    std::map<std::string, std::string> visibleFiles(const fs::path &dir)
-    {
-        std::map<std::string, std::string> files;
-        for (const auto &entry : fs::directory_iterator(dir))
-        {
-            const std::string name = entry.path().filename().string();
-            if (fs::is_regular_file(entry.path()) && name[0] != '.')
-                files[name] = CliRunner::slurp(entry.path().string());
-        }
-        return files;
     }
 
     /**
@@ -63,32 +51,74 @@ namespace
     }
 }  // namespace
 
-BOOST_AUTO_TEST_CASE(a_killed_bench_leaves_the_old_outputs)
+namespace
+{
+    /** Sets TWINMCS_FAULT_BEFORE_RENAME (see twinmcs/io/AtomicFile.h) while it exists. */
+    struct FaultBeforeRename
+    {
+        explicit FaultBeforeRename(const std::string &fileName)
+        {
+            ::setenv("TWINMCS_FAULT_BEFORE_RENAME", fileName.c_str(), 1);
+        }
+        ~FaultBeforeRename() { ::unsetenv("TWINMCS_FAULT_BEFORE_RENAME"); }
+        FaultBeforeRename(const FaultBeforeRename &) = delete;
+        FaultBeforeRename &operator=(const FaultBeforeRename &) = delete;
+    };
+
+    /** The temporary files the atomic writer left for `name` in `dir` (".NAME.tmp.*"). */
+    std::vector<fs::path> temporaries(const fs::path &dir, const std::string &name)
+    {
+        std::vector<fs::path> found;
+        for (const auto &entry : fs::directory_iterator(dir))
+            if (entry.path().filename().string().rfind("." + name + ".tmp.", 0) == 0)
+                found.push_back(entry.path());
+        return found;
+    }
+
+    /** The exit status of a shell command killed by SIGKILL. */
+    constexpr int kKilled = 128 + SIGKILL;
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(a_plan_killed_between_writing_and_renaming_leaves_the_old_plan_whole)
 {
     const CliRunner cli;
-    const fs::path work = scratch("bench");
-    const fs::path out = work / "out";
-    BOOST_TEST_REQUIRE(cli.run("bench --scenarios scenarios/open.yaml --planners rrtconnect --seeds 2 --time-limit 5 --out " +
-                               out.string()) == 0);
-    const auto before = visibleFiles(out);
-    BOOST_TEST_REQUIRE(before.count("runs.csv") == 1u);
-    BOOST_TEST_REQUIRE(before.count("benchmark.log") == 1u);
-    BOOST_TEST_REQUIRE(before.count("report.md") == 1u);
-
-    // A longer sweep into the same directory, killed long before it ends.
-    BOOST_TEST_REQUIRE(startAndKill("bench --scenarios scenarios/paper-static-15.yaml scenarios/paper-static-12.yaml "
-                                    "--planners twin-mcs,cs --seeds 50 --time-limit 20 --jobs 2 --out " + out.string(),
-                                    2.0, work));
-    const auto after = visibleFiles(out);
-    BOOST_TEST(after.size() == before.size());
-    for (const auto &[name, content] : before)
+    const fs::path work = scratch("fault-plan");
+    const std::string plan = (work / "plan.json").string();
+    BOOST_TEST_REQUIRE(cli.run("plan scenarios/open.yaml --planner rrtconnect --seed 1 --out " + plan) == 0);
+    const std::string old = CliRunner::slurp(plan);
     {
-        BOOST_TEST_CONTEXT(name)
-        {
-            BOOST_TEST_REQUIRE(after.count(name) == 1u);
-            BOOST_TEST((after.at(name) == content));
-        }
+        const FaultBeforeRename fault("plan.json");
+        BOOST_TEST_REQUIRE(cli.run("plan scenarios/paper-static-10.yaml --planner rrtconnect --seed 2 --out " + plan) ==
+                           kKilled);
     }
+    BOOST_TEST((CliRunner::slurp(plan) == old));
+    // The new plan was complete in its temporary file when the process died: the writer writes aside, then renames.
+    const auto left = temporaries(work, "plan.json");
+    BOOST_TEST_REQUIRE(left.size() == 1u);
+    BOOST_TEST(cli.run("validate scenarios/paper-static-10.yaml " + left.front().string()) == 0);
+    // Without an old file, none appears.
+    const std::string fresh = (work / "fresh.json").string();
+    {
+        const FaultBeforeRename fault("fresh.json");
+        BOOST_TEST_REQUIRE(cli.run("plan scenarios/open.yaml --planner rrtconnect --out " + fresh) == kKilled);
+    }
+    BOOST_TEST(!fs::exists(fresh));
+}
+
+BOOST_AUTO_TEST_CASE(a_bench_killed_between_writing_and_renaming_its_report_leaves_no_report)
+{
+    const CliRunner cli;
+    const fs::path work = scratch("fault-bench");
+    const fs::path out = work / "out";
+    {
+        const FaultBeforeRename fault("report.md");
+        BOOST_TEST_REQUIRE(cli.run("bench --scenarios scenarios/open.yaml --planners rrtconnect --seeds 2 "
+                                   "--time-limit 5 --out " + out.string()) == kKilled);
+    }
+    BOOST_TEST(!fs::exists(out / "report.md"));
+    const auto left = temporaries(out, "report.md");
+    BOOST_TEST_REQUIRE(left.size() == 1u);
+    BOOST_TEST(CliRunner::slurp(left.front().string()).find("rrtconnect") != std::string::npos);
 }
 
 BOOST_AUTO_TEST_CASE(a_killed_plan_leaves_the_old_plan_or_none)

@@ -11,12 +11,12 @@ namespace twinmcs
      * The output folder of a bench (`twinmcs bench --out DIR`) and what in it the bench owns: what it writes and
      * nothing else.
      *
-     * - In DIR: benchmark.log, runs.csv, report.md and the figures figNN-<metric>-<static|dynamic>.png
+     * - In DIR: benchmark.log, runs.csv, report.md and the figures `figNN-METRIC-static.png` or `-dynamic.png`
      *   (BenchFigures::fileNames());
-     * - in DIR/experiments: <scenario>.log (a scenario name, [A-Za-z0-9_.-]+);
-     * - in DIR/logs: <run id>.log, and in DIR/plans: <run id>.json (RunRecord::id(),
-     *   "<scenario>__<planner>__seed<N>");
-     * - beside each of these, the temporary files of its atomic write, ".<name>.tmp.<pid>.<n>"
+     * - in DIR/experiments: `SCENARIO.log` (a scenario name, [A-Za-z0-9_.-]+);
+     * - in DIR/logs: `RUN.log`, and in DIR/plans: `RUN.json`, RUN a run id (RunRecord::id(),
+     *   "SCENARIO__PLANNER__seedN");
+     * - beside each of these, the temporary files of its atomic write, ".NAME.tmp.PID.N"
      *   (writeFileAtomically), which an interrupted writer leaves.
      *
      * Anything else, in DIR or in those subfolders (files of other names, other folders), is not the bench's.

@@ -11,6 +11,7 @@ namespace twinmcs
     /** One parameter a planner declares (ompl::base::ParamSet): its name, default value and range hint. */
     struct PlannerParameter
     {
+        /** The name `--param NAME=VALUE` takes. */
         std::string name;
         /** The default, as ParamSet spells it (e.g. "0.05", "1", "twin"). */
         std::string value;

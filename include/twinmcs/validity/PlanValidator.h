@@ -30,8 +30,9 @@ namespace twinmcs
     {
         /** The pair's name. */
         std::string pair;
-        /** How far robot i's and robot j's last centres are from their goal centres, px. */
+        /** How far robot i's last centre is from its goal centre, px. */
         double robotI{0.0};
+        /** How far robot j's last centre is from its goal centre, px. */
         double robotJ{0.0};
         /** The larger of the two, px: what goal_tolerance bounds. */
         double distance() const
