@@ -7,7 +7,8 @@ set(TWINMCS_PYTHON_INSTALL_DIR "lib/python${Python3_VERSION_MAJOR}.${Python3_VER
   CACHE STRING "Where `cmake --install` puts the Python package twinmcs, relative to the prefix")
 set(package_dir ${CMAKE_CURRENT_BINARY_DIR}/twinmcs)
 
-pybind11_add_module(twinmcs_python MODULE src/Module.cpp src/ScenarioBindings.cpp src/PlanningBindings.cpp
+# NO_EXTRAS: no link-time optimisation and no stripping; the module is glue, the planning happens in the library.
+pybind11_add_module(twinmcs_python MODULE NO_EXTRAS src/Module.cpp src/ScenarioBindings.cpp src/PlanningBindings.cpp
   src/CheckingBindings.cpp src/SetupBindings.cpp)
 target_compile_options(twinmcs_python PRIVATE -Wall -Wextra)
 target_link_libraries(twinmcs_python PRIVATE twinmcs)

@@ -74,16 +74,38 @@ namespace twinmcs
                 throw ompl::Exception("planner '" + name + "' has no parameter '" + key + "'; its parameters: " + known);
             }
             bool accepted = false;
+            std::string why;
             try
             {
                 accepted = declared.setParam(key, value);
             }
-            catch (const std::exception &)
+            catch (const std::exception &e)
             {
                 accepted = false;
+                why = e.what();
             }
             if (!accepted)
-                throw ompl::Exception("planner '" + name + "' refused " + key + "=" + value);
+            {
+                // The setter's reason if it gave one, without the names of the classes that passed it on
+                // ("TwinMCS: nests = 0 refused: ModifiedCuckooSearch: ..."), and the range the planner suggests.
+                const std::string echo = key + " = " + value + " refused: ";
+                for (bool stripped = true; stripped;)
+                {
+                    const auto colon = why.find(": ");
+                    stripped = colon != std::string::npos && why.find_first_of(" '=") > colon;
+                    if (stripped)
+                        why = why.substr(colon + 2);
+                    else if (why.rfind(echo, 0) == 0)
+                    {
+                        why = why.substr(echo.size());
+                        stripped = true;
+                    }
+                }
+                const std::string range = declared.getParam(key)->getRangeSuggestion();
+                throw ompl::Exception("planner '" + name + "' refused " + key + "=" + value +
+                                      (why.empty() ? "" : ": " + why) +
+                                      (range.empty() ? "" : " (suggested range " + range + ")"));
+            }
         }
     }
 

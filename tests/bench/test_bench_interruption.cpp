@@ -4,6 +4,7 @@
 #define BOOST_TEST_MODULE test_bench_interruption
 #include <boost/test/unit_test.hpp>
 
+#include "../TestText.h"
 #include "BenchTestSupport.h"
 
 #include <algorithm>
@@ -29,30 +30,6 @@ namespace fs = std::filesystem;
 namespace
 {
     const char *const kStatistics = "/usr/bin/ompl_benchmark_statistics";
-
-    std::string slurp(const std::string &path)
-    {
-        std::ifstream in(path);
-        std::stringstream text;
-        text << in.rdbuf();
-        return text.str();
-    }
-
-    std::vector<std::string> split(const std::string &text, char separator)
-    {
-        std::vector<std::string> parts;
-        std::stringstream in(text);
-        for (std::string part; std::getline(in, part, separator);)
-            parts.push_back(part);
-        return parts;
-    }
-
-    // The first line of a shell command's output.
-    std::string outputOf(const std::string &command, const std::string &file)
-    {
-        BOOST_TEST_REQUIRE(std::system((command + " > '" + file + "' 2>&1").c_str()) == 0, command);
-        return split(slurp(file), '\n').front();
-    }
 
     /**
      * `twinmcs ARGS` started as a child process of the test, its output to `log`, so that it can be signalled: in
@@ -122,7 +99,7 @@ namespace
     // One field of /proc/PID/stat after the command name: 0 state, 1 parent, 2 process group; "" if no process.
     std::string statField(int pid, int field)
     {
-        const std::string stat = slurp("/proc/" + std::to_string(pid) + "/stat");
+        const std::string stat = slurpFile("/proc/" + std::to_string(pid) + "/stat");
         const auto end = stat.rfind(')');
         if (end == std::string::npos)
             return "";
@@ -151,7 +128,7 @@ namespace
         std::set<int> children;
         for (const int pid : processes())
             if (statField(pid, 1) == std::to_string(parent) &&
-                slurp("/proc/" + std::to_string(pid) + "/cmdline").find(std::string("\0plan\0", 6)) !=
+                slurpFile("/proc/" + std::to_string(pid) + "/cmdline").find(std::string("\0plan\0", 6)) !=
                     std::string::npos)
                 children.insert(pid);
         return children;
@@ -218,13 +195,13 @@ BOOST_AUTO_TEST_CASE(sigint_stops_the_children_and_keeps_the_finished_runs)
         [&] {
             const std::vector<std::string> plans = namesIn(out + "/plans");
             return std::any_of(plans.begin(), plans.end(), [](const std::string &p) { return p.front() != '.'; }) &&
-                   slurp(log).find("1/4 runs") != std::string::npos;
+                   slurpFile(log).find("1/4 runs") != std::string::npos;
         },
         600.0, lookForChildren);
-    BOOST_TEST_REQUIRE(finished, slurp(log));
+    BOOST_TEST_REQUIRE(finished, slurpFile(log));
     // Ctrl-C: SIGINT to the bench's process group; the children, in groups of their own, are the bench's to stop.
     BOOST_TEST_REQUIRE(::kill(-bench.pid(), SIGINT) == 0);
-    BOOST_TEST_REQUIRE(bench.exitStatus() == 130, slurp(log));
+    BOOST_TEST_REQUIRE(bench.exitStatus() == 130, slurpFile(log));
 
     // Each child ran in a process group of its own, and none lives on, nor anything in its group.
     BOOST_TEST(children.size() >= 2u);
@@ -236,7 +213,7 @@ BOOST_AUTO_TEST_CASE(sigint_stops_the_children_and_keeps_the_finished_runs)
     }
 
     // runs.csv: its columns, and exactly the finished runs (at least one, fewer than all), each with its log and plan.
-    const std::vector<std::string> rows = split(slurp(out + "/runs.csv"), '\n');
+    const std::vector<std::string> rows = splitText(slurpFile(out + "/runs.csv"), '\n');
     BOOST_TEST_REQUIRE(rows.size() >= 2u);
     BOOST_TEST_REQUIRE(rows.size() < 5u);
     const std::size_t runs = rows.size() - 1;
@@ -246,8 +223,8 @@ BOOST_AUTO_TEST_CASE(sigint_stops_the_children_and_keeps_the_finished_runs)
     for (std::size_t r = 1; r < rows.size(); ++r)
     {
         // Finished on its own, not ended by the signal.
-        BOOST_TEST(split(rows[r], ',')[6] == "exact", rows[r]);
-        const std::string seed = split(rows[r], ',')[5];
+        BOOST_TEST(splitText(rows[r], ',')[6] == "exact", rows[r]);
+        const std::string seed = splitText(rows[r], ',')[5];
         plans.push_back("open__rrtstar__seed" + seed + ".json");
         logs.push_back("open__rrtstar__seed" + seed + ".log");
     }
@@ -260,23 +237,23 @@ BOOST_AUTO_TEST_CASE(sigint_stops_the_children_and_keeps_the_finished_runs)
         BOOST_TEST(entry.path().filename().string().front() != '.', entry.path());
 
     // report.md says at its top that the bench is incomplete.
-    const std::string report = slurp(out + "/report.md");
+    const std::string report = slurpFile(out + "/report.md");
     BOOST_TEST(report.rfind("# twinmcs bench report\n\n**Incomplete: this bench was interrupted by SIGINT.** " +
                                 std::to_string(runs) + " of 4 runs finished",
                             0) == 0,
                report.substr(0, 300));
-    BOOST_TEST(slurp(log).find("interrupted by SIGINT: " + std::to_string(runs) + " of 4 runs finished") !=
+    BOOST_TEST(slurpFile(log).find("interrupted by SIGINT: " + std::to_string(runs) + " of 4 runs finished") !=
                std::string::npos);
 
     // benchmark.log holds the finished runs, marked, and loads.
-    const std::string benchmarkLog = slurp(out + "/benchmark.log");
+    const std::string benchmarkLog = slurpFile(out + "/benchmark.log");
     BOOST_TEST(benchmarkLog.find("\ninterrupted_by TEXT = SIGINT\n") != std::string::npos);
     BOOST_TEST(benchmarkLog.find("\nINCOMPLETE: the bench was interrupted by SIGINT") != std::string::npos);
     if (fs::exists(kStatistics))
     {
         const std::string db = scratch.file("bench.db");
-        outputOf(std::string(kStatistics) + " '" + out + "/benchmark.log' -d '" + db + "'", scratch.file("load.txt"));
-        BOOST_TEST(outputOf("python3 -c \"import sqlite3, sys; print(sqlite3.connect(sys.argv[1]).execute("
+        firstOutputLine(std::string(kStatistics) + " '" + out + "/benchmark.log' -d '" + db + "'", scratch.file("load.txt"));
+        BOOST_TEST(firstOutputLine("python3 -c \"import sqlite3, sys; print(sqlite3.connect(sys.argv[1]).execute("
                             "'select count(*) from runs').fetchone()[0])\" '" + db + "'",
                             scratch.file("count.txt")) == std::to_string(runs));
     }
@@ -296,15 +273,15 @@ BOOST_AUTO_TEST_CASE(sigterm_before_any_run_finishes_writes_an_empty_incomplete_
         return children.size() >= 2u;
     }, 600.0));
     BOOST_TEST_REQUIRE(::kill(bench.pid(), SIGTERM) == 0);
-    BOOST_TEST_REQUIRE(bench.exitStatus() == 143, slurp(log));
+    BOOST_TEST_REQUIRE(bench.exitStatus() == 143, slurpFile(log));
     for (const int child : children)
         BOOST_TEST(pollUntil([&] { return livingMembers(child).empty(); }, 60.0), "child " << child);
 
     // The header alone, with the per-pair columns of the scenario; no benchmark log of no runs; no log or plan.
-    const std::vector<std::string> rows = split(slurp(out + "/runs.csv"), '\n');
+    const std::vector<std::string> rows = splitText(slurpFile(out + "/runs.csv"), '\n');
     BOOST_TEST_REQUIRE(rows.size() == 1u);
     BOOST_TEST(rows[0].find(",pair1_performance,message,log") != std::string::npos, rows[0]);
-    BOOST_TEST(slurp(out + "/report.md").find("interrupted by SIGTERM.** 0 of 3 runs finished") !=
+    BOOST_TEST(slurpFile(out + "/report.md").find("interrupted by SIGTERM.** 0 of 3 runs finished") !=
                std::string::npos);
     BOOST_TEST(!fs::exists(out + "/benchmark.log"));
     BOOST_TEST(namesIn(out + "/logs").empty());

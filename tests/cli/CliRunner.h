@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 
+#include "../TestText.h"
+
 #include <cstdlib>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <sys/wait.h>
@@ -31,13 +31,7 @@ namespace twinmcs
         }
 
         /** The whole content of a file ("" if it does not exist). */
-        static std::string slurp(const std::string &path)
-        {
-            std::ifstream in(path);
-            std::stringstream text;
-            text << in.rdbuf();
-            return text.str();
-        }
+        static std::string slurp(const std::string &path) { return slurpFile(path); }
 
     private:
         std::string cli_;

@@ -2,6 +2,7 @@
 #define BOOST_TEST_MODULE bench_command
 #include <boost/test/unit_test.hpp>
 
+#include "../TestText.h"
 #include "CliRunner.h"
 
 #include <boost/filesystem.hpp>
@@ -43,31 +44,15 @@ namespace
         fs::path path_;
     };
 
-    std::vector<std::string> split(const std::string &text, char separator)
-    {
-        std::vector<std::string> parts;
-        std::stringstream in(text);
-        for (std::string part; std::getline(in, part, separator);)
-            parts.push_back(part);
-        return parts;
-    }
-
-    // The first line of a shell command's output.
-    std::string outputOf(const std::string &command, const std::string &file)
-    {
-        BOOST_TEST_REQUIRE(std::system((command + " > '" + file + "' 2>&1").c_str()) == 0, command);
-        return split(CliRunner::slurp(file), '\n').front();
-    }
-
     // The CSV without the columns that depend on timing or on where the bench wrote.
     std::string withoutMeasurements(const std::string &csv)
     {
-        const std::vector<std::string> rows = split(csv, '\n');
-        const std::vector<std::string> header = split(rows.front(), ',');
+        const std::vector<std::string> rows = splitText(csv, '\n');
+        const std::vector<std::string> header = splitText(rows.front(), ',');
         std::string out;
         for (const std::string &row : rows)
         {
-            const std::vector<std::string> cells = split(row + ",", ',');
+            const std::vector<std::string> cells = splitText(row + ",", ',');
             for (std::size_t i = 0; i < header.size() && i < cells.size(); ++i)
                 if (header[i] != "planning_time" && header[i] != "wall_time" && header[i] != "memory_mb" &&
                     header[i] != "first_exact_time" && header[i] != "final_time" && header[i] != "log")
@@ -111,9 +96,9 @@ BOOST_AUTO_TEST_CASE(two_planners_two_seeds_two_scenarios)
     BOOST_TEST(CliRunner::slurp(scratch.file("bench.txt")).find("8/8 runs") != std::string::npos);
 
     // runs.csv: a header and the 8 runs in (scenario, planner, seed) order.
-    const std::vector<std::string> rows = split(CliRunner::slurp(out + "/runs.csv"), '\n');
+    const std::vector<std::string> rows = splitText(CliRunner::slurp(out + "/runs.csv"), '\n');
     BOOST_TEST_REQUIRE(rows.size() == 9u);
-    const std::vector<std::string> header = split(rows[0], ',');
+    const std::vector<std::string> header = splitText(rows[0], ',');
     const auto column = [&](const std::string &name) {
         const auto it = std::find(header.begin(), header.end(), name);
         BOOST_TEST_REQUIRE((it != header.end()), "no column " << name);
@@ -130,7 +115,7 @@ BOOST_AUTO_TEST_CASE(two_planners_two_seeds_two_scenarios)
                                                "paper-static-10,twin-mcs,1",   "paper-static-10,twin-mcs,2"};
     for (std::size_t r = 0; r < expected.size(); ++r)
     {
-        const std::vector<std::string> cells = split(rows[r + 1], ',');
+        const std::vector<std::string> cells = splitText(rows[r + 1], ',');
         BOOST_TEST(cells[column("scenario")] + "," + cells[column("planner")] + "," + cells[column("seed")] ==
                    expected[r]);
         BOOST_TEST(cells[column("status")] == "exact", rows[r + 1]);
@@ -177,14 +162,14 @@ BOOST_AUTO_TEST_CASE(two_planners_two_seeds_two_scenarios)
             "c.execute('select count(*) from runs where solved = 1 and correct_solution = 1').fetchone()[0], "
             "c.execute('select count(*) from runs where final_time >= time_to_first_exact').fetchone()[0])\" ";
         const std::string db = scratch.file("bench.db");
-        outputOf(std::string(kStatistics) + " '" + out + "/benchmark.log' -d '" + db + "'", scratch.file("load.txt"));
-        BOOST_TEST(outputOf(count + "'" + db + "'", scratch.file("count.txt")) == "8 1 8 8");
+        firstOutputLine(std::string(kStatistics) + " '" + out + "/benchmark.log' -d '" + db + "'", scratch.file("load.txt"));
+        BOOST_TEST(firstOutputLine(count + "'" + db + "'", scratch.file("count.txt")) == "8 1 8 8");
         // The per-scenario logs load together into one experiment per scenario.
         const std::string perScenario = scratch.file("experiments.db");
-        outputOf(std::string(kStatistics) + " '" + out + "/experiments/paper-static-8.log' '" + out +
+        firstOutputLine(std::string(kStatistics) + " '" + out + "/experiments/paper-static-8.log' '" + out +
                      "/experiments/paper-static-10.log' -d '" + perScenario + "'",
                  scratch.file("load2.txt"));
-        BOOST_TEST(outputOf(count + "'" + perScenario + "'", scratch.file("count2.txt")) == "8 2 8 8");
+        BOOST_TEST(firstOutputLine(count + "'" + perScenario + "'", scratch.file("count2.txt")) == "8 2 8 8");
     }
 
     // The same bench with one job gives the same runs in the same order.
@@ -255,7 +240,7 @@ BOOST_AUTO_TEST_CASE(a_non_empty_out_is_refused_unless_forced_and_force_removes_
                boost::test_tools::per_element());
     BOOST_TEST(namesIn(out + "/logs") == (std::vector<std::string>{"keep.txt", "open__rrtconnect__seed1.log"}),
                boost::test_tools::per_element());
-    BOOST_TEST(split(CliRunner::slurp(out + "/runs.csv"), '\n').size() == 2u);
+    BOOST_TEST(splitText(CliRunner::slurp(out + "/runs.csv"), '\n').size() == 2u);
     // An empty folder is fine without --force.
     fs::create_directories(scratch.file("empty"));
     BOOST_TEST(cli.run("bench --scenarios scenarios/open.yaml --planners rrtconnect --seeds 1 --out '" +
@@ -271,17 +256,17 @@ BOOST_AUTO_TEST_CASE(planner_lists_are_trimmed_and_resolved_to_the_registered_na
     const std::string out = scratch.file("out");
     BOOST_TEST_REQUIRE(cli.run(head + "--seeds 1 --planners ' RRTConnect, CS ' --out '" + out + "'", message) == 0,
                        CliRunner::slurp(message));
-    const std::vector<std::string> rows = split(CliRunner::slurp(out + "/runs.csv"), '\n');
+    const std::vector<std::string> rows = splitText(CliRunner::slurp(out + "/runs.csv"), '\n');
     BOOST_TEST_REQUIRE(rows.size() == 3u);
-    BOOST_TEST(split(rows[1], ',')[4] == "rrtconnect");
-    BOOST_TEST(split(rows[2], ',')[4] == "cs");
+    BOOST_TEST(splitText(rows[1], ',')[4] == "rrtconnect");
+    BOOST_TEST(splitText(rows[2], ',')[4] == "cs");
     BOOST_TEST(fs::exists(out + "/plans/open__rrtconnect__seed1.json"));
     BOOST_TEST(CliRunner::slurp(out + "/report.md").find("| rrtconnect |") != std::string::npos);
     // Unquoted, "rrtconnect, cs" is two words; they read as one list.
     const std::string unquoted = scratch.file("unquoted");
     BOOST_TEST(cli.run(head + "--seeds 1 --planners rrtconnect, cs --out '" + unquoted + "'", message) == 0,
                CliRunner::slurp(message));
-    BOOST_TEST(split(CliRunner::slurp(unquoted + "/runs.csv"), '\n').size() == 3u);
+    BOOST_TEST(splitText(CliRunner::slurp(unquoted + "/runs.csv"), '\n').size() == 3u);
 
     // Refused with one line and nothing written.
     const std::string never = scratch.file("never");

@@ -7,6 +7,7 @@
 #define BOOST_TEST_MODULE paper_reading_reproduces
 #include <boost/test/unit_test.hpp>
 
+#include "../TestText.h"
 #include "CliRunner.h"
 
 #include <boost/filesystem.hpp>
@@ -24,25 +25,16 @@ namespace
 {
     using Row = std::map<std::string, std::string>;
 
-    std::vector<std::string> split(const std::string &text, char separator)
-    {
-        std::vector<std::string> parts;
-        std::stringstream in(text);
-        for (std::string part; std::getline(in, part, separator);)
-            parts.push_back(part);
-        return parts;
-    }
-
     // runs.csv as rows keyed "scenario/planner/seed" (no field of the columns read here holds a comma).
     std::map<std::string, Row> readRuns(const std::string &path)
     {
-        const std::vector<std::string> lines = split(CliRunner::slurp(path), '\n');
+        const std::vector<std::string> lines = splitText(CliRunner::slurp(path), '\n');
         BOOST_TEST_REQUIRE(lines.size() > 1u, path);
-        const std::vector<std::string> header = split(lines[0], ',');
+        const std::vector<std::string> header = splitText(lines[0], ',');
         std::map<std::string, Row> rows;
         for (std::size_t i = 1; i < lines.size(); ++i)
         {
-            const std::vector<std::string> cells = split(lines[i], ',');
+            const std::vector<std::string> cells = splitText(lines[i], ',');
             Row row;
             for (std::size_t c = 0; c < header.size() && c < cells.size(); ++c)
                 row[header[c]] = cells[c];

@@ -96,6 +96,10 @@ def test_mistakes_raise_value_error_naming_the_value(paper_static):
         twinmcs.plan(paper_static, planner="rrtconnect", params={"rangee": 5})
     with pytest.raises(ValueError, match="refused range=fast"):
         twinmcs.plan(paper_static, planner="rrtconnect", params={"range": "fast"})
+    with pytest.raises(ValueError) as refused:
+        twinmcs.plan(paper_static, planner="twin-mcs", params={"nests": 0})
+    assert str(refused.value) == ("planner 'twin-mcs' refused nests=0: nestCount must be at least 3, given 0 "
+                                  "(suggested range 3:1:1000)")
     with pytest.raises(ValueError, match="time limit must be finite and positive"):
         twinmcs.plan(paper_static, time_limit=0.0)
     with pytest.raises(TypeError, match=r"params\['range'\] must be"):

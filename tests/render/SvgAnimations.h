@@ -3,6 +3,8 @@
 // Include after <boost/test/unit_test.hpp>.
 #pragma once
 
+#include "../TestText.h"
+
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -12,17 +14,6 @@
 
 namespace twinmcs
 {
-    /** `text` cut at every `separator`. */
-    inline std::vector<std::string> splitText(const std::string &text, char separator)
-    {
-        std::vector<std::string> parts;
-        std::stringstream in(text);
-        std::string part;
-        while (std::getline(in, part, separator))
-            parts.push_back(part);
-        return parts;
-    }
-
     /** One SMIL animation element (`<animate>` or `<animateTransform>`) of an SVG file. */
     struct Animation
     {
