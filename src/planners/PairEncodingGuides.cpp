@@ -32,14 +32,19 @@ namespace twinmcs
         const std::size_t n = view_.pairCount();
         guides_.assign(n, nullptr);
         // The pairs' guides are independent: up to `threads` of them are built at once. Only this thread polls
-        // the termination condition; the others watch `stop`, which it sets when the condition fires.
+        // the termination condition; the others watch `stop`, which it sets when the condition fires. It polls
+        // once for each time a helper asks (`asked`), not on the clock, so that the number of polls is the same
+        // however the threads are scheduled: a budget of polls (PlanRequest::maxIterations) stays reproducible.
         std::atomic<bool> stop{false};
+        std::atomic<unsigned long> asked{0};
         std::vector<std::exception_ptr> failures(n);
         const auto guarded = [&](std::size_t k, bool polling) {
             try
             {
                 guides_[k] = GuideCache::get(checker_.sharedWorld(), goalPoses_[k], options, nullptr, [&] {
-                    if (polling && !stop && ptc())
+                    if (!polling)
+                        ++asked;
+                    else if (!stop && ptc())
                         stop = true;
                     return stop.load();
                 });
@@ -61,12 +66,17 @@ namespace twinmcs
                     --running;
                 });
             guarded(first, true);
-            // This thread keeps polling the condition while the others finish.
-            while (running > 0)
+            // This thread polls the condition for the others until they finish.
+            for (unsigned long polled = 0; running > 0 || polled < asked;)
             {
-                if (!stop && ptc())
-                    stop = true;
-                std::this_thread::sleep_for(std::chrono::milliseconds(1));
+                if (polled < asked)
+                {
+                    ++polled;
+                    if (!stop && ptc())
+                        stop = true;
+                }
+                else
+                    std::this_thread::sleep_for(std::chrono::milliseconds(1));
             }
             for (std::thread &helper : helpers)
                 helper.join();

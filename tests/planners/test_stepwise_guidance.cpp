@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // StepwisePlanner's guides: coarse guides first (guide_coarse_cells), kept where they reach every pair from the
-// start, the fine ones at once where they do not and when the search gets stuck; every plan validated.
+// start, the fine ones at once where they do not and when the search gets stuck; every plan validated; a budget
+// of polls spent the same whatever the scheduling of the guide threads.
 #define BOOST_TEST_MODULE stepwise_guidance
 #include <boost/test/unit_test.hpp>
 
 #include <twinmcs/io/ScenarioLoader.h>
+#include <twinmcs/planners/ScenarioPlanner.h>
 #include <twinmcs/planners/ScenarioSetup.h>
 #include <twinmcs/planners/TwinMCS.h>
 #include <twinmcs/validity/PlanValidator.h>
@@ -14,8 +16,10 @@
 #include <ompl/util/Exception.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include <atomic>
 #include <memory>
 #include <string>
+#include <thread>
 
 using namespace twinmcs;
 namespace ob = ompl::base;
@@ -107,4 +111,38 @@ BOOST_AUTO_TEST_CASE(coarse_cells_below_a_thousand_are_refused)
                           });
     BOOST_TEST(planner.params().setParam("guide_coarse_cells", "0"));
     BOOST_TEST(planner.getGuideCoarseCells() == 0u);
+}
+
+// The pairs' guides are built in threads; the thread that polls the termination condition polls once for each
+// time the others ask, not on the clock, so that a budget of polls (PlanRequest::maxIterations) is spent the
+// same however the threads are scheduled: here once alone and twice beside a thread that keeps a core busy.
+BOOST_AUTO_TEST_CASE(a_budget_of_polls_is_spent_the_same_however_the_guide_threads_are_scheduled)
+{
+    const Scenario scenario = loadScenario("scenarios/paper-static-10.yaml");
+    PlanRequest request;
+    request.planner = "twin-mcs";
+    request.seed = 3;
+    request.timeLimit = 120.0;
+    request.maxIterations = 3000;
+    request.params = {{"guide_threads", "2"}, {"guide_coarse_cells", "0"}};
+    const Plan alone = planScenario(scenario, request);
+    BOOST_TEST_REQUIRE(!alone.pairs.empty());
+    BOOST_TEST_REQUIRE(alone.metrics.at("pair1").count("fitness_evaluations") == 1u);
+    std::atomic<bool> done{false};
+    std::thread busy([&] {
+        volatile unsigned long spin = 0;
+        while (!done)
+            spin = spin + 1;
+    });
+    for (int k = 0; k < 2; ++k)
+    {
+        const Plan loaded = planScenario(scenario, request);
+        BOOST_TEST(loaded.metrics.at("pair1").at("fitness_evaluations") ==
+                   alone.metrics.at("pair1").at("fitness_evaluations"));
+        BOOST_TEST_REQUIRE(loaded.pairs.size() == alone.pairs.size());
+        for (std::size_t p = 0; p < alone.pairs.size(); ++p)
+            BOOST_TEST((loaded.pairs[p].waypoints == alone.pairs[p].waypoints));
+    }
+    done = true;
+    busy.join();
 }
