@@ -38,7 +38,7 @@ export CXX=clang++ CXXFLAGS="$sanitizers" LDFLAGS="$sanitizers"
 cd "$build"
 # The tests labelled "long" are left out: the sweep of every step-wise planner over the generated worlds (its
 # Twin-MCS share, labelled "sanitizer", runs here instead) and the CLI sweep of every planner over the paper
-# scenarios, whose time limits do not hold under the sanitizers on a loaded machine. So is the golden comparison
+# scenarios, whose iteration budgets take too long under the sanitizers. So is the golden comparison
 # of the paper's reading ("golden"): its figures are the release build's, and the same code runs here in the
 # static-plans test.
 ctest --output-on-failure -j"${TWINMCS_TEST_JOBS:-$(nproc)}" -LE "long|golden"

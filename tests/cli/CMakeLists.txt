@@ -7,8 +7,8 @@ twinmcs_add_test(test_cli_planners_on_paper_scenarios SOURCES test_planners_on_p
 twinmcs_add_test_run(test_cli_planners_on_dynamic_scenarios test_cli_planners_on_paper_scenarios
   ARGS --run_test=every_dynamic_planner_every_dynamic_scenario_validates --run_test=two_pairs_through_one_opening)
 # The longest tests start first (COST), so that the rest fill the other core around them.
-# Labelled long: left out of the sanitizer suite, where the anytime planners' 2 s (and the others' 60 s) limits
-# are not enough on a loaded 2-core machine; the normal suite runs them.
+# Labelled long: left out of the sanitizer suite, where their fixed iteration budgets (the plans do not depend on
+# the clock) take too long on a 2-core machine; the normal suite runs them.
 set_tests_properties(test_cli_planners_on_paper_scenarios test_cli_planners_on_dynamic_scenarios
   PROPERTIES TIMEOUT 900 COST 100 LABELS long)
 twinmcs_add_test(test_cli_validate_and_render_commands SOURCES test_validate_and_render_commands.cpp

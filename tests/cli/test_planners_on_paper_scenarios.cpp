@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Every registered planner, on every shipped static paper scenario with a fixed seed, returns a plan that
-// the independent `twinmcs validate` accepts; so does every planner that supports moving obstacles on every
-// shipped dynamic scenario.
+// Every registered planner, on every shipped static paper scenario with a fixed seed and a fixed iteration
+// budget, returns an exact plan that the independent `twinmcs validate` accepts; so does every planner that
+// supports moving obstacles on every shipped dynamic scenario and on a scenario of two pairs and one opening.
 #define BOOST_TEST_MODULE planners_on_paper_scenarios
 #include <boost/test/unit_test.hpp>
 
@@ -39,36 +39,61 @@ namespace
         return found;
     }
 
-    // Plans `scenario` with every registered planner that `use` accepts (seed 7) through `twinmcs plan`, and
-    // requires an exact plan holding every pair that `twinmcs validate` accepts.
+    // The deterministic budget of `twinmcs plan --iterations` for each planner, so that with a fixed seed a plan
+    // does not depend on the machine's speed or load. Anytime planners use all of it: 2000 is twice what the
+    // hungriest of them needs for an exact plan on the static paper scenarios with seed 7 (at 500, RRT*,
+    // Informed RRT*, LBT-RRT and BIT* still miss some). The others stop at their first path; their budget only
+    // bounds a planner that finds none (BKPIECE, the hungriest, is not done after 20,000 iterations on
+    // paper-static-8, and is after 200,000; a step-wise planner evaluates the condition once per fitness
+    // evaluation, up to about 33,000 here). PRM and PRM* are the exception to determinism: a second thread of
+    // theirs also evaluates the condition, once a millisecond, while it looks for a solution; PRM* is exact
+    // after 200 iterations on each static paper scenario, so its budget keeps a margin of ten for that.
+    std::string iterationsFor(const PlannerInfo &info)
+    {
+        return info.optimizing ? "2000" : "1000000";
+    }
+
+    // Only a backstop: the iteration budgets above end every run in at most a few seconds of a Release build.
+    const std::string kTimeLimit = "600";
+
+    // Plans `scenario` with `planner` (seed 7, its iteration budget, `extra` options) through `twinmcs plan`, and
+    // requires an exact plan with every scenario pair, each with a motion (two waypoints or more), that
+    // `twinmcs validate` accepts.
+    void requireExactValidPlan(const CliRunner &cli, const PlannerInfo &info, const std::string &scenario,
+                               const std::string &name, const std::string &extra = "")
+    {
+        const auto dir = boost::filesystem::temp_directory_path() / "twinmcs-planner-tests";
+        boost::filesystem::create_directories(dir);
+        const std::string out = (dir / (name + ".json")).string();
+        const std::string log = (dir / (name + ".log")).string();
+        boost::filesystem::remove(out);
+        const int code = cli.run("plan " + scenario + " --planner " + info.name + extra + " --seed 7 --iterations " +
+                                     iterationsFor(info) + " --time-limit " + kTimeLimit + " --out " + out,
+                                 log);
+        BOOST_TEST(code == 0, name << " exit " << code << ": " << CliRunner::slurp(log));
+        if (code != 0)
+            return;
+        const Plan plan = readPlanFile(out);
+        BOOST_TEST((plan.status == PlanStatus::Exact), name << ": status " << toString(plan.status));
+        const Scenario loaded = loadScenario(scenario);
+        BOOST_TEST(plan.pairs.size() == loaded.pairs().size(), name);
+        for (const PlanPair &pair : plan.pairs)
+            BOOST_TEST(pair.waypoints.size() >= 2u, name << ": " << pair.name);
+        BOOST_TEST(cli.run("validate " + scenario + " " + out, log) == 0, name << ": " << CliRunner::slurp(log));
+    }
+
+    // requireExactValidPlan for every registered planner (only those that support moving obstacles, with
+    // `dynamicOnly`) on every scenario of `scenarios`.
     void everyPlannerValidatesOn(const std::vector<std::string> &scenarios, bool dynamicOnly)
     {
         const CliRunner cli;
-        const auto dir = boost::filesystem::temp_directory_path() / "twinmcs-planner-tests";
-        boost::filesystem::create_directories(dir);
         for (const PlannerInfo &info : PlannerRegistry::builtIn().planners())
         {
             if (dynamicOnly && !info.dynamic)
                 continue;
             for (const std::string &scenario : scenarios)
-            {
-                const std::string name = info.name + "-" + boost::filesystem::path(scenario).stem().string();
-                const std::string out = (dir / (name + ".json")).string();
-                const std::string log = (dir / (name + ".log")).string();
-                // Anytime planners get a short time limit: they use all of it. The others stop at their first
-                // path; their generous limit only matters on a loaded machine (CI runs tests in parallel).
-                const std::string limit = info.optimizing ? "2" : "60";
-                const int code = cli.run("plan " + scenario + " --planner " + info.name + " --seed 7 --time-limit " +
-                                             limit + " --out " + out,
-                                         log);
-                BOOST_TEST(code == 0, name << " exit " << code << ": " << CliRunner::slurp(log));
-                if (code != 0)
-                    continue;
-                const Plan plan = readPlanFile(out);
-                BOOST_TEST(plan.pairs.size() == loadScenario(scenario).pairs().size(), name);
-                BOOST_TEST(cli.run("validate " + scenario + " " + out, log) == 0,
-                           name << ": " << CliRunner::slurp(log));
-            }
+                requireExactValidPlan(cli, info, scenario,
+                                      info.name + "-" + boost::filesystem::path(scenario).stem().string());
         }
     }
 }  // namespace
@@ -92,28 +117,16 @@ BOOST_AUTO_TEST_CASE(every_dynamic_planner_every_dynamic_scenario_validates)
 
 BOOST_AUTO_TEST_CASE(two_pairs_through_one_opening)
 {
-    // Two pairs swap sides through an opening that only one pair fits through at a time. The global
-    // planners solve it; the step-wise (local) ones may get stuck, but whatever they return must be valid at
-    // every instant.
+    // Two pairs swap sides through an opening that only one pair fits through at a time. Every planner that
+    // supports moving obstacles solves it with its budget, the step-wise (local) ones too within 150 steps (all
+    // of them for seeds 1 to 7), so an approximate plan, or a timeout without pairs, fails here.
     const CliRunner cli;
-    const auto dir = boost::filesystem::temp_directory_path() / "twinmcs-planner-tests";
-    boost::filesystem::create_directories(dir);
-    const std::string scenario = "scenarios/two-pairs-opening.yaml";
     for (const PlannerInfo &info : PlannerRegistry::builtIn().planners())
     {
         if (!info.dynamic)
             continue;
-        const std::string out = (dir / (info.name + "-opening.json")).string();
-        const std::string log = (dir / (info.name + "-opening.log")).string();
         const bool global = info.name == "rrt" || info.name == "rrtconnect";
-        // A stuck step-wise planner wanders for hundreds of steps before it gives up (456 for twin-mcs); 150
-        // steps show the same (a valid, approximate plan) in a third of the time.
-        const std::string bound = global ? "" : " --param max_steps=150";
-        const int code = cli.run("plan " + scenario + " --planner " + info.name + bound +
-                                     " --seed 7 --time-limit 60 --out " + out,
-                                 log);
-        BOOST_TEST((global ? code == 0 : (code == 0 || code == 3)), info.name << " exit " << code << ": " << CliRunner::slurp(log));
-        if (code == 0 || code == 3)
-            BOOST_TEST(cli.run("validate " + scenario + " " + out, log) == 0, info.name << ": " << CliRunner::slurp(log));
+        requireExactValidPlan(cli, info, "scenarios/two-pairs-opening.yaml", info.name + "-opening",
+                              global ? "" : " --param max_steps=150");
     }
 }
