@@ -4,6 +4,7 @@
 #define BOOST_TEST_MODULE test_bench_interruption
 #include <boost/test/unit_test.hpp>
 
+#include "../RequiredTools.h"
 #include "../TestText.h"
 #include "BenchTestSupport.h"
 
@@ -29,8 +30,6 @@ namespace fs = std::filesystem;
 
 namespace
 {
-    const char *const kStatistics = "/usr/bin/ompl_benchmark_statistics";
-
     /**
      * `twinmcs ARGS` started as a child process of the test, its output to `log`, so that it can be signalled: in
      * a process group of its own, as a shell with job control starts a command, so that signalling the group is
@@ -249,14 +248,12 @@ BOOST_AUTO_TEST_CASE(sigint_stops_the_children_and_keeps_the_finished_runs)
     const std::string benchmarkLog = slurpFile(out + "/benchmark.log");
     BOOST_TEST(benchmarkLog.find("\ninterrupted_by TEXT = SIGINT\n") != std::string::npos);
     BOOST_TEST(benchmarkLog.find("\nINCOMPLETE: the bench was interrupted by SIGINT") != std::string::npos);
-    if (fs::exists(kStatistics))
-    {
-        const std::string db = scratch.file("bench.db");
-        firstOutputLine(std::string(kStatistics) + " '" + out + "/benchmark.log' -d '" + db + "'", scratch.file("load.txt"));
-        BOOST_TEST(firstOutputLine("python3 -c \"import sqlite3, sys; print(sqlite3.connect(sys.argv[1]).execute("
-                            "'select count(*) from runs').fetchone()[0])\" '" + db + "'",
-                            scratch.file("count.txt")) == std::to_string(runs));
-    }
+    const std::string statistics = omplBenchmarkStatistics();
+    const std::string db = scratch.file("bench.db");
+    firstOutputLine(statistics + " '" + out + "/benchmark.log' -d '" + db + "'", scratch.file("load.txt"));
+    BOOST_TEST(firstOutputLine("python3 -c \"import sqlite3, sys; print(sqlite3.connect(sys.argv[1]).execute("
+                               "'select count(*) from runs').fetchone()[0])\" '" + db + "'",
+                               scratch.file("count.txt")) == std::to_string(runs));
 }
 
 BOOST_AUTO_TEST_CASE(sigterm_before_any_run_finishes_writes_an_empty_incomplete_bench)

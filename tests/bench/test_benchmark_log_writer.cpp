@@ -2,6 +2,7 @@
 #define BOOST_TEST_MODULE test_bench_benchmark_log_writer
 #include <boost/test/unit_test.hpp>
 
+#include "../RequiredTools.h"
 #include "BenchTestSupport.h"
 
 #include <twinmcs/bench/BenchmarkLogWriter.h>
@@ -20,7 +21,6 @@ namespace
 {
     const TestScenario kStatic8{"paper-static-8", 8, false};
     const TestScenario kStatic10{"paper-static-10", 10, false};
-    const char *const kStatistics = "/usr/bin/ompl_benchmark_statistics";
 
     BenchmarkLogHeader testHeader()
     {
@@ -246,17 +246,13 @@ BOOST_AUTO_TEST_CASE(this_machines_header_names_ompl_1_5_2)
 
 BOOST_AUTO_TEST_CASE(ompl_benchmark_statistics_loads_every_run)
 {
-    if (!std::filesystem::exists(kStatistics))
-    {
-        BOOST_TEST_MESSAGE("skipped: " << kStatistics << " is absent (Debian package ompl-demos)");
-        return;
-    }
+    const std::string statistics = omplBenchmarkStatistics();
     const TempDir dir("bench-log");
     {
         std::ofstream(dir.file("benchmark.log")) << BenchmarkLogWriter(testHeader(), testConfigs()).experiment("all", testRuns());
     }
     const std::string db = dir.file("out.db");
-    const std::string load = std::string(kStatistics) + " '" + dir.file("benchmark.log") + "' -d '" + db + "' > '" +
+    const std::string load = statistics + " '" + dir.file("benchmark.log") + "' -d '" + db + "' > '" +
                              dir.file("load.txt") + "' 2>&1";
     BOOST_TEST_REQUIRE(std::system(load.c_str()) == 0);
     const std::string query =
@@ -305,11 +301,7 @@ BOOST_AUTO_TEST_CASE(the_twinmcs_version_and_an_interruption_are_experiment_prop
 
 BOOST_AUTO_TEST_CASE(ompl_benchmark_statistics_reads_the_twinmcs_version)
 {
-    if (!std::filesystem::exists(kStatistics))
-    {
-        BOOST_TEST_MESSAGE("skipped: " << kStatistics << " is absent (Debian package ompl-demos)");
-        return;
-    }
+    const std::string statistics = omplBenchmarkStatistics();
     const TempDir dir("bench-log");
     BenchmarkLogHeader header = testHeader();
     header.twinmcsVersion = "1.2.3";
@@ -319,7 +311,7 @@ BOOST_AUTO_TEST_CASE(ompl_benchmark_statistics_reads_the_twinmcs_version)
         std::ofstream(dir.file("benchmark.log")) << writer.experiment("all", testRuns());
     }
     const std::string db = dir.file("out.db");
-    const std::string load = std::string(kStatistics) + " '" + dir.file("benchmark.log") + "' -d '" + db + "' > '" +
+    const std::string load = statistics + " '" + dir.file("benchmark.log") + "' -d '" + db + "' > '" +
                              dir.file("load.txt") + "' 2>&1";
     BOOST_TEST_REQUIRE(std::system(load.c_str()) == 0);
     const std::string query = "python3 -c \"import sqlite3, sys; c = sqlite3.connect(sys.argv[1]); "

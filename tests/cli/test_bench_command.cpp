@@ -2,6 +2,7 @@
 #define BOOST_TEST_MODULE bench_command
 #include <boost/test/unit_test.hpp>
 
+#include "../RequiredTools.h"
 #include "../TestText.h"
 #include "CliRunner.h"
 
@@ -19,7 +20,6 @@ namespace fs = boost::filesystem;
 
 namespace
 {
-    const char *const kStatistics = "/usr/bin/ompl_benchmark_statistics";
     const std::string kPngSignature("\x89PNG\r\n\x1a\n", 8);
     const std::string kScenarios = "--scenarios scenarios/paper-static-8.yaml scenarios/paper-static-10.yaml";
 
@@ -151,26 +151,22 @@ BOOST_AUTO_TEST_CASE(two_planners_two_seeds_two_scenarios)
     // benchmark.log: OMPL's format, which ompl_benchmark_statistics loads with every run.
     const std::string log = CliRunner::slurp(out + "/benchmark.log");
     BOOST_TEST(log.rfind("OMPL version 1.5.2\nExperiment twinmcs-bench\n", 0) == 0);
-    if (!fs::exists(kStatistics))
-        BOOST_TEST_MESSAGE("skipped loading benchmark.log: " << kStatistics << " is absent (Debian package ompl-demos)");
-    else
-    {
-        const std::string count =
-            "python3 -c \"import sqlite3, sys; c = sqlite3.connect(sys.argv[1]); print("
-            "c.execute('select count(*) from runs').fetchone()[0], "
-            "c.execute('select count(*) from experiments').fetchone()[0], "
-            "c.execute('select count(*) from runs where solved = 1 and correct_solution = 1').fetchone()[0], "
-            "c.execute('select count(*) from runs where final_time >= time_to_first_exact').fetchone()[0])\" ";
-        const std::string db = scratch.file("bench.db");
-        firstOutputLine(std::string(kStatistics) + " '" + out + "/benchmark.log' -d '" + db + "'", scratch.file("load.txt"));
-        BOOST_TEST(firstOutputLine(count + "'" + db + "'", scratch.file("count.txt")) == "8 1 8 8");
-        // The per-scenario logs load together into one experiment per scenario.
-        const std::string perScenario = scratch.file("experiments.db");
-        firstOutputLine(std::string(kStatistics) + " '" + out + "/experiments/paper-static-8.log' '" + out +
-                     "/experiments/paper-static-10.log' -d '" + perScenario + "'",
-                 scratch.file("load2.txt"));
-        BOOST_TEST(firstOutputLine(count + "'" + perScenario + "'", scratch.file("count2.txt")) == "8 2 8 8");
-    }
+    const std::string statistics = omplBenchmarkStatistics();
+    const std::string count =
+        "python3 -c \"import sqlite3, sys; c = sqlite3.connect(sys.argv[1]); print("
+        "c.execute('select count(*) from runs').fetchone()[0], "
+        "c.execute('select count(*) from experiments').fetchone()[0], "
+        "c.execute('select count(*) from runs where solved = 1 and correct_solution = 1').fetchone()[0], "
+        "c.execute('select count(*) from runs where final_time >= time_to_first_exact').fetchone()[0])\" ";
+    const std::string db = scratch.file("bench.db");
+    firstOutputLine(statistics + " '" + out + "/benchmark.log' -d '" + db + "'", scratch.file("load.txt"));
+    BOOST_TEST(firstOutputLine(count + "'" + db + "'", scratch.file("count.txt")) == "8 1 8 8");
+    // The per-scenario logs load together into one experiment per scenario.
+    const std::string perScenario = scratch.file("experiments.db");
+    firstOutputLine(statistics + " '" + out + "/experiments/paper-static-8.log' '" + out +
+                        "/experiments/paper-static-10.log' -d '" + perScenario + "'",
+                    scratch.file("load2.txt"));
+    BOOST_TEST(firstOutputLine(count + "'" + perScenario + "'", scratch.file("count2.txt")) == "8 2 8 8");
 
     // The same bench with one job gives the same runs in the same order.
     const std::string serial = scratch.file("serial");

@@ -1,4 +1,5 @@
 # The start of pair1 overlaps the circle: `twinmcs plan` must report invalid_start and exit 4.
+# fuzz/corpus/plans/invalid-start.rrt.json is its plan (test_io_fuzz_regressions checks that plan's claim).
 name: invalid-start
 world:
   bounds: [0, 0, 200, 100]

@@ -131,17 +131,42 @@ BOOST_AUTO_TEST_CASE(plan_seed_corpus_is_read, *utf::timeout(120))
         BOOST_CHECK_MESSAGE(outcome.accepted, "refused: " << outcome.message);
         return outcome;
     });
-    BOOST_TEST(count >= 4u);
-    // Those made for a shipped scenario are valid, with the default work budget.
+    BOOST_TEST(count >= 5u);
+    // Each is valid for its scenario, with the default work budget: a shipped one, or a test fixture of
+    // tests/data/ (the invalid_start plan's); a plan whose scenario is in neither place fails.
     for (const std::filesystem::path &file : filesIn("fuzz/corpus/plans"))
     {
         const Plan plan = readPlanFile(file.string());
-        const std::string scenario = "scenarios/" + plan.scenario + ".yaml";
+        std::string scenario = "scenarios/" + plan.scenario + ".yaml";
         if (!std::filesystem::exists(scenario))
-            continue;
+            scenario = "tests/data/" + plan.scenario + ".yaml";
+        BOOST_TEST_REQUIRE(std::filesystem::exists(scenario), file << ": no scenario " << plan.scenario);
         const std::vector<Violation> violations = PlanValidator(loadScenario(scenario)).validate(plan);
         BOOST_TEST(violations.empty(), file << ": " << (violations.empty() ? "" : violations.front().what));
     }
+}
+
+BOOST_AUTO_TEST_CASE(the_invalid_start_seed_plan_is_right, *utf::timeout(60))
+{
+    // A plan with status invalid_start and no pairs has only its format checked by the validator, so its claim
+    // is checked here: the pair it names, held still at its start for 1 s, overlaps an obstacle.
+    const Plan plan = readPlanFile("fuzz/corpus/plans/invalid-start.rrt.json");
+    BOOST_TEST_REQUIRE((plan.status == PlanStatus::InvalidStart));
+    BOOST_TEST(plan.pairs.empty());
+    BOOST_TEST(plan.message == "pair 'pair1' start overlaps or touches an obstacle");
+    const Scenario scenario = loadScenario("tests/data/" + plan.scenario + ".yaml");
+    BOOST_TEST_REQUIRE(scenario.pairs().size() == 1u);
+    const PairPlacement &start = scenario.pairs()[0].start();
+    Plan standing = plan;
+    standing.status = PlanStatus::Approximate;
+    standing.message.clear();
+    standing.pairs = {{scenario.pairs()[0].name(),
+                       {{0.0, start.i.x(), start.i.y(), start.j.x(), start.j.y()},
+                        {1.0, start.i.x(), start.i.y(), start.j.x(), start.j.y()}}}};
+    const std::vector<Violation> violations = PlanValidator(scenario).validate(standing);
+    BOOST_TEST_REQUIRE(!violations.empty());
+    BOOST_TEST(violations.front().pair == "pair1");
+    BOOST_TEST(violations.front().what.find("pair1 overlaps obstacles[0]") == 0u, violations.front().what);
 }
 
 BOOST_AUTO_TEST_CASE(scenario_seed_corpus_keeps_the_contract, *utf::timeout(120))
