@@ -56,9 +56,9 @@ namespace
     // Only a backstop: the iteration budgets above end every run in at most a few seconds of a Release build.
     const std::string kTimeLimit = "600";
 
-    // Plans `scenario` with `planner` (seed 7, its iteration budget, `extra` options) through `twinmcs plan`, and
-    // requires an exact plan with every scenario pair, each with a motion (two waypoints or more), that
-    // `twinmcs validate` accepts.
+    // Plans `scenario` with the planner `info` (seed 7, its iteration budget, `extra` options) through
+    // `twinmcs plan`, and requires an exact plan with every scenario pair, each with a motion (two waypoints or
+    // more), that `twinmcs validate` accepts.
     void requireExactValidPlan(const CliRunner &cli, const PlannerInfo &info, const std::string &scenario,
                                const std::string &name, const std::string &extra = "")
     {
