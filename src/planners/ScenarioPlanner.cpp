@@ -12,6 +12,7 @@
 #include <ompl/util/Time.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <memory>
 #include <optional>
@@ -178,7 +179,9 @@ namespace twinmcs
         if (request.maxIterations > 0)
         {
             // Counts evaluations of the condition, which planners make once per iteration.
-            auto calls = std::make_shared<unsigned long>(0);
+            // Atomic: some planners evaluate the condition from a second thread too (OMPL's PRM looks for a
+            // solution in one); their count then depends on timing, so the budget does not make them reproducible.
+            auto calls = std::make_shared<std::atomic<unsigned long>>(0);
             const unsigned long budget = request.maxIterations;
             ptc = ompl::base::plannerOrTerminationCondition(
                 ptc, ompl::base::PlannerTerminationCondition([calls, budget] { return ++*calls > budget; }));
