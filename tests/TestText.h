@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Text helpers shared by the tests that read what the tool writes: whole files, lines and cells, and the first
-// line of a shell command's output.
+// Text helpers shared by the tests that read what the tool writes: whole files, lines and cells, the names in a
+// folder, and the first line of a shell command's output.
 #pragma once
 
+#include <algorithm>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -29,6 +31,17 @@ namespace twinmcs
         for (std::string part; std::getline(in, part, separator);)
             parts.push_back(part);
         return parts;
+    }
+
+    /** The names in `directory`, sorted; empty if it does not exist. */
+    inline std::vector<std::string> namesIn(const std::string &directory)
+    {
+        std::vector<std::string> names;
+        if (std::filesystem::exists(directory))
+            for (const std::filesystem::directory_entry &entry : std::filesystem::directory_iterator(directory))
+                names.push_back(entry.path().filename().string());
+        std::sort(names.begin(), names.end());
+        return names;
     }
 
     /**

@@ -161,18 +161,6 @@ namespace
             ::usleep(20'000);
         }
     }
-
-
-    // The names in `directory`, sorted; empty if it does not exist.
-    std::vector<std::string> namesIn(const std::string &directory)
-    {
-        std::vector<std::string> names;
-        if (fs::exists(directory))
-            for (const fs::directory_entry &entry : fs::directory_iterator(directory))
-                names.push_back(entry.path().filename().string());
-        std::sort(names.begin(), names.end());
-        return names;
-    }
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(sigint_stops_the_children_and_keeps_the_finished_runs)

@@ -62,17 +62,6 @@ namespace
         return out;
     }
 
-    // The names in `directory` (boost::filesystem), sorted; empty if it does not exist.
-    std::vector<std::string> namesIn(const std::string &directory)
-    {
-        std::vector<std::string> names;
-        if (fs::exists(directory))
-            for (const fs::directory_entry &entry : fs::directory_iterator(directory))
-                names.push_back(entry.path().filename().string());
-        std::sort(names.begin(), names.end());
-        return names;
-    }
-
     // Every file and folder under `directory`, relative to it, sorted.
     std::vector<std::string> treeOf(const std::string &directory)
     {
