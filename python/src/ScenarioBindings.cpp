@@ -39,6 +39,15 @@ namespace twinmcs
             return py::make_tuple(p.i.x(), p.i.y(), p.j.x(), p.j.y());
         }
 
+        /** The pair of `scenario` named `pair`. @throws KeyError if it has none. */
+        const PairSpec &specOf(const Scenario &scenario, const std::string &pair)
+        {
+            for (const PairSpec &p : scenario.pairs())
+                if (p.name() == pair)
+                    return p;
+            throw py::key_error("scenario '" + scenario.name() + "' has no pair '" + pair + "'");
+        }
+
         py::array_t<double> outlineArray(const std::vector<Vec2> &points)
         {
             py::array_t<double> out({static_cast<py::ssize_t>(points.size()), static_cast<py::ssize_t>(2)});
@@ -107,18 +116,10 @@ namespace twinmcs
             .def_property_readonly("stick_width", [](const Scenario &s) { return s.stick().width(); }, "px")
             .def_property_readonly("goal_tolerance", &Scenario::goalTolerance, "px")
             .def_property_readonly("has_moving_obstacles", &Scenario::hasMovingObstacles)
-            .def("start", [](const Scenario &s, const std::string &pair) {
-                for (const PairSpec &p : s.pairs())
-                    if (p.name() == pair)
-                        return placementTuple(p.start());
-                throw py::key_error("scenario '" + s.name() + "' has no pair '" + pair + "'");
-            }, py::arg("pair"), "(xi, yi, xj, yj) of the pair's robots at the start, px")
-            .def("goal", [](const Scenario &s, const std::string &pair) {
-                for (const PairSpec &p : s.pairs())
-                    if (p.name() == pair)
-                        return placementTuple(p.goal());
-                throw py::key_error("scenario '" + s.name() + "' has no pair '" + pair + "'");
-            }, py::arg("pair"), "(xi, yi, xj, yj) of the pair's robots at the goal, px")
+            .def("start", [](const Scenario &s, const std::string &pair) { return placementTuple(specOf(s, pair).start()); },
+                 py::arg("pair"), "(xi, yi, xj, yj) of the pair's robots at the start, px")
+            .def("goal", [](const Scenario &s, const std::string &pair) { return placementTuple(specOf(s, pair).goal()); },
+                 py::arg("pair"), "(xi, yi, xj, yj) of the pair's robots at the goal, px")
             .def("__repr__", [](const Scenario &s) {
                 return "<twinmcs.Scenario '" + s.name() + "': " + std::to_string(s.obstacles().size()) + " obstacles, " +
                        std::to_string(s.pairs().size()) + " pair(s)>";

@@ -38,6 +38,12 @@ namespace twinmcs
             view.setTime(state, t);
         }
 
+        /** Inside the space's bounds and valid: what is_valid() answers. */
+        bool validState(const ompl::base::SpaceInformation &si, const ompl::base::State *state)
+        {
+            return si.satisfiesBounds(state) && si.isValid(state);
+        }
+
         std::vector<Placement> placementsOf(const ScenarioSetup &setup, const ompl::base::State *state)
         {
             PairStateView::Poses poses;
@@ -73,7 +79,7 @@ namespace twinmcs
             .def("is_valid", [](const ScenarioSetup &s, const std::vector<Placement> &pairs, double t) {
                 ompl::base::ScopedState<> state(s.spaceInformation());
                 writeState(s, pairs, t, state.get());
-                return s.spaceInformation()->satisfiesBounds(state.get()) && s.spaceInformation()->isValid(state.get());
+                return validState(*s.spaceInformation(), state.get());
             }, py::arg("pairs"), py::arg("t") = 0.0,
                  "True if the pairs at these placements (at time t) are inside the world, clear of every obstacle and\n"
                  "of each other, and each stick's robots are as far apart as the stick allows.")
@@ -84,8 +90,7 @@ namespace twinmcs
                 writeState(s, to, t1, b.get());
                 const ompl::base::SpaceInformationPtr &si = s.spaceInformation();
                 const py::gil_scoped_release released;
-                return si->satisfiesBounds(a.get()) && si->satisfiesBounds(b.get()) && si->isValid(a.get()) &&
-                       si->checkMotion(a.get(), b.get());
+                return validState(*si, a.get()) && si->satisfiesBounds(b.get()) && si->checkMotion(a.get(), b.get());
             }, py::arg("from_pairs"), py::arg("t0"), py::arg("to_pairs"), py::arg("t1"),
                  "True if both states are valid (is_valid) and the motion between them (OMPL's interpolation: the stick centre straight, the\n"
                  "heading along the shorter arc, the separation linearly) is valid at every instant, certified.");
