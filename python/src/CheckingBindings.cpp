@@ -2,6 +2,7 @@
 // Checking and drawing plans in Python: validate() (the independent checker of 'twinmcs validate') and render().
 #include "Bindings.h"
 
+#include <twinmcs/model/ModelError.h>
 #include <twinmcs/model/Plan.h>
 #include <twinmcs/model/Scenario.h>
 #include <twinmcs/render/Renderer.h>
@@ -62,6 +63,10 @@ namespace twinmcs
             try
             {
                 renderScenario(scenario, plan ? &*plan : nullptr, path, options);
+            }
+            catch (const ModelError &e)
+            {
+                throw py::value_error(e.what());
             }
             catch (const ompl::Exception &e)
             {

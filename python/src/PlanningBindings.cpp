@@ -4,6 +4,7 @@
 #include "Bindings.h"
 
 #include <twinmcs/io/PlanJson.h>
+#include <twinmcs/model/ModelError.h>
 #include <twinmcs/model/Plan.h>
 #include <twinmcs/planners/PlannerParameters.h>
 #include <twinmcs/planners/PlannerRegistry.h>
@@ -75,6 +76,10 @@ namespace twinmcs
             {
                 const py::gil_scoped_release released;
                 return planScenario(scenario, request);
+            }
+            catch (const ModelError &e)
+            {
+                throw py::value_error(e.what());
             }
             catch (const ompl::Exception &e)
             {

@@ -5,6 +5,7 @@
 
 #include <twinmcs/io/PlanJson.h>
 #include <twinmcs/io/ScenarioError.h>
+#include <twinmcs/model/ModelError.h>
 #include <twinmcs/planners/ScenarioPlanner.h>
 
 #include <ompl/util/Console.h>
@@ -107,6 +108,12 @@ namespace twinmcs
         }
         catch (const ScenarioError &e)
         {
+            std::cerr << "twinmcs plan: " << e.what() << "\n";
+            return kExitUsage;
+        }
+        catch (const ModelError &e)
+        {
+            // A scenario whose obstacles the collision model cannot take: bad input.
             std::cerr << "twinmcs plan: " << e.what() << "\n";
             return kExitUsage;
         }

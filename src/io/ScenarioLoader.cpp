@@ -350,7 +350,7 @@ namespace twinmcs
                 const Fields f = fields(value, "robot", {"radius", "max_speed"});
                 const double radius = number(required(f, "robot", "radius"), "robot.radius");
                 const YamlValue *speed = f.find("max_speed");
-                const double maxSpeed = speed ? number(*speed, "robot.max_speed") : 20.0;
+                const double maxSpeed = speed ? number(*speed, "robot.max_speed") : RobotSpec::kDefaultMaxSpeed;
                 return build("robot", [&] { return RobotSpec(radius, maxSpeed); });
             }
 
@@ -360,7 +360,7 @@ namespace twinmcs
                 const double length = number(required(f, "stick", "length"), "stick.length");
                 const double width = number(required(f, "stick", "width"), "stick.width");
                 const YamlValue *tol = f.find("tolerance");
-                const double tolerance = tol ? number(*tol, "stick.tolerance") : 0.5;
+                const double tolerance = tol ? number(*tol, "stick.tolerance") : StickSpec::kDefaultTolerance;
                 return build("stick", [&] { return StickSpec(length, width, tolerance); });
             }
 

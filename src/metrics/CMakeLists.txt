@@ -1,2 +1,2 @@
 # SPDX-License-Identifier: BSD-3-Clause
-twinmcs_add_component(metrics SOURCES PathMetrics.cpp PUBLIC_DEPS twinmcs_model)
+twinmcs_add_component(metrics SOURCES PathMetrics.cpp PUBLIC_DEPS twinmcs_model ompl::ompl)

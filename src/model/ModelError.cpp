@@ -6,7 +6,7 @@
 namespace twinmcs
 {
     ModelError::ModelError(std::string field, std::string reason)
-      : ompl::Exception(field.empty() ? reason : field + ": " + reason)
+      : std::runtime_error(field.empty() ? reason : field + ": " + reason)
       , field_(std::move(field))
       , reason_(std::move(reason))
     {

@@ -1,8 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 
-#include <ompl/util/Exception.h>
-
+#include <stdexcept>
 #include <string>
 
 namespace twinmcs
@@ -12,9 +11,10 @@ namespace twinmcs
      *
      * The message is "<field>: <reason>" (for example "radius: must be positive, got -3"); field() alone
      * gives the key path relative to the value being built, so that a loader can prefix the path of that
-     * value in its file ("obstacles[3]." + field()).
+     * value in its file ("obstacles[3]." + field()). A standard exception, so that the model needs nothing
+     * but Eigen; callers that turn OMPL's exceptions into messages catch it beside ompl::Exception.
      */
-    class ModelError : public ompl::Exception
+    class ModelError : public std::runtime_error
     {
     public:
         /** @param field key path of the bad value, relative to the value built; @param reason why it is bad. */

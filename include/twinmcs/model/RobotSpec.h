@@ -7,8 +7,11 @@ namespace twinmcs
     class RobotSpec
     {
     public:
+        /** The speed limit of a scenario that gives none (the paper's value), px/s. */
+        static constexpr double kDefaultMaxSpeed = 20.0;
+
         /** @throws ModelError unless radius and maxSpeed are finite and positive. */
-        RobotSpec(double radius, double maxSpeed = 20.0);
+        RobotSpec(double radius, double maxSpeed = kDefaultMaxSpeed);
 
         /** Disc radius, px. */
         double radius() const { return radius_; }

@@ -10,8 +10,11 @@ namespace twinmcs
     class StickSpec
     {
     public:
+        /** The length tolerance of a scenario that gives none, px. */
+        static constexpr double kDefaultTolerance = 0.5;
+
         /** @throws ModelError unless all three are finite and positive and tolerance < length. */
-        StickSpec(double length, double width, double tolerance = 0.5);
+        StickSpec(double length, double width, double tolerance = kDefaultTolerance);
 
         /** Nominal centre distance l_stick, px. */
         double length() const { return length_; }
