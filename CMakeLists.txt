@@ -28,6 +28,7 @@ if(TWINMCS_BUILD_TESTS)
 endif()
 # Each component lists its own sources explicitly.
 add_subdirectory(src/model)
+add_subdirectory(src/files)
 add_subdirectory(src/io)
 add_subdirectory(src/collision)
 add_subdirectory(src/guide)

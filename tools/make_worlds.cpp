@@ -12,7 +12,7 @@
 // Exit 0 when written, 1 when a check or a write fails, 2 for a bad command line.
 #include "Worlds.h"
 
-#include <twinmcs/io/AtomicFile.h>
+#include <twinmcs/files/AtomicFile.h>
 #include <twinmcs/io/ScenarioLoader.h>
 #include <twinmcs/io/ScenarioWriter.h>
 #include <twinmcs/planners/ScenarioPlanner.h>

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include <twinmcs/bench/BenchFigures.h>
 
-#include <twinmcs/io/AtomicFile.h>
+#include <twinmcs/files/AtomicFile.h>
 
 #include <algorithm>
 #include <array>

@@ -6,7 +6,8 @@
 
 namespace twinmcs
 {
-    /** The shortest text that reads back as exactly `value` ("nan"/"inf" for those). */
+    /** The shortest text that reads back as exactly `value` ("nan"/"inf" for those), for the data files (runs.csv,
+     *  logs); messages use formatNumber() (model/NumberText.h). */
     std::string formatShortest(double value);
 
     /** `value` with `digits` digits after the decimal point. */

@@ -9,7 +9,7 @@
 #include <twinmcs/bench/PlannerConfig.h>
 #include <twinmcs/bench/RunTable.h>
 #include <twinmcs/bench/SignalInterruption.h>
-#include <twinmcs/io/AtomicFile.h>
+#include <twinmcs/files/AtomicFile.h>
 #include <twinmcs/io/ScenarioError.h>
 #include <twinmcs/io/ScenarioLoader.h>
 #include <twinmcs/planners/PlannerRegistry.h>

@@ -1,8 +1,8 @@
 # SPDX-License-Identifier: BSD-3-Clause
 twinmcs_add_component(io
-  SOURCES InputError.cpp AtomicFile.cpp ScenarioLoader.cpp YamlDocument.cpp PolygonCheck.cpp PlanJson.cpp
+  SOURCES InputError.cpp ScenarioLoader.cpp YamlDocument.cpp PolygonCheck.cpp PlanJson.cpp
   MessageText.cpp ScenarioWriter.cpp InputText.cpp
-  PUBLIC_DEPS twinmcs_model ompl::ompl
+  PUBLIC_DEPS twinmcs_model twinmcs_files ompl::ompl
   PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json Boost::headers)
 # Boost 1.74's own Boost.Math headers include a deprecated Boost header; that is not ours to fix.
 # Boost.Geometry 1.74's rescaling to 64-bit integers overflows (undefined behaviour, found by fuzzing) on outlines

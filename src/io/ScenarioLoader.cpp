@@ -7,6 +7,7 @@
 #include "YamlDocument.h"
 
 #include <twinmcs/model/ModelError.h>
+#include <twinmcs/model/NumberText.h>
 
 #include <algorithm>
 #include <cerrno>
@@ -31,13 +32,6 @@ namespace twinmcs
         std::string truncated(const std::string &text)
         {
             return messageText(text, maxQuoted);
-        }
-
-        std::string formatNumber(double value)
-        {
-            char buffer[32];
-            const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-            return std::string(buffer, result.ptr);
         }
 
         std::string formatPoint(const Vec2 &p)

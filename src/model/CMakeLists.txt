@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: BSD-3-Clause
 configure_file(Version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/Version.cpp @ONLY)
 twinmcs_add_component(model
-  SOURCES ModelError.cpp WorldBounds.cpp RobotSpec.cpp StickSpec.cpp ObstacleMotion.cpp Obstacle.cpp
+  SOURCES ModelError.cpp NumberText.cpp WorldBounds.cpp RobotSpec.cpp StickSpec.cpp ObstacleMotion.cpp Obstacle.cpp
           PairSpec.cpp Scenario.cpp PairTrajectory.cpp Plan.cpp ${CMAKE_CURRENT_BINARY_DIR}/Version.cpp
   PUBLIC_DEPS Eigen3::Eigen)

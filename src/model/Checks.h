@@ -2,6 +2,7 @@
 #pragma once
 
 #include <twinmcs/model/ModelError.h>
+#include <twinmcs/model/NumberText.h>
 #include <twinmcs/model/Vec2.h>
 
 #include <cmath>
@@ -11,20 +12,6 @@
 
 namespace twinmcs
 {
-    /** Formats a number as the shortest text that reads back the same (for error messages). */
-    inline std::string formatNumber(double value)
-    {
-        std::ostringstream out;
-        out.precision(17);
-        out << value;
-        std::string text = out.str();
-        std::ostringstream shorter;
-        shorter.precision(15);
-        shorter << value;
-        // strtod, not stod: stod throws std::out_of_range for subnormal numbers such as 1e-320.
-        return std::strtod(shorter.str().c_str(), nullptr) == value ? shorter.str() : text;
-    }
-
     /** @throws ModelError(field, "must be finite, got X") unless value is finite. */
     inline void requireFinite(const std::string &field, double value)
     {

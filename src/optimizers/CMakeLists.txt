@@ -3,4 +3,4 @@ twinmcs_add_component(optimizers
   SOURCES LevyFlight.cpp CuckooSearch.cpp ModifiedCuckooSearch.cpp ImperialistFireflySearch.cpp
     Empires.cpp FireflyMove.cpp
     ArtificialBeeColony.cpp OptimizerSupport.cpp
-  PUBLIC_DEPS ompl::ompl)
+  PUBLIC_DEPS twinmcs_model ompl::ompl)

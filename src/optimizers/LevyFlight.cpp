@@ -17,7 +17,7 @@ namespace twinmcs
         {
             if (!(beta > 0.0 && beta < 2.0))
             {
-                throw ompl::Exception(who, "beta must be in (0, 2), given " + detail::formatValue(beta));
+                throw ompl::Exception(who, "beta must be in (0, 2), given " + formatNumber(beta));
             }
         }
     }  // namespace

@@ -9,14 +9,6 @@
 
 namespace twinmcs::detail
 {
-    std::string formatValue(double value)
-    {
-        std::ostringstream out;
-        out.precision(12);
-        out << value;
-        return out.str();
-    }
-
     std::size_t checkProblem(const StepProblem &problem, const char *who)
     {
         const std::size_t dim = problem.lower.size();
@@ -38,12 +30,12 @@ namespace twinmcs::detail
             {
                 throw ompl::Exception(who, "variable " + std::to_string(k) +
                                                " needs finite bounds with lower <= upper, given [" +
-                                               formatValue(lo) + ", " + formatValue(hi) + "]");
+                                               formatNumber(lo) + ", " + formatNumber(hi) + "]");
             }
             if (!std::isfinite(problem.initial[k]))
             {
                 throw ompl::Exception(who, "initial[" + std::to_string(k) + "] must be finite, given " +
-                                               formatValue(problem.initial[k]));
+                                               formatNumber(problem.initial[k]));
             }
         }
         if (!problem.fitness)

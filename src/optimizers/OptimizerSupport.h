@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 
+#include <twinmcs/model/NumberText.h>
 #include <twinmcs/optimizers/StepOptimizer.h>
 
 #include <ompl/util/Exception.h>
@@ -13,9 +14,6 @@
 // Internal helpers shared by the optimisers of this component; not installed.
 namespace twinmcs::detail
 {
-    /** A value for an error message: up to 12 significant digits, "nan" and "inf" as such. */
-    std::string formatValue(double value);
-
     /**
      * Validates a parameter setting.
      * @throws ompl::Exception(who, "<name> must be <range>, given <value>") unless `ok`.
@@ -24,7 +22,7 @@ namespace twinmcs::detail
     {
         if (!ok)
         {
-            throw ompl::Exception(who, std::string(name) + " must be " + range + ", given " + formatValue(value));
+            throw ompl::Exception(who, std::string(name) + " must be " + range + ", given " + formatNumber(value));
         }
     }
 

@@ -4,7 +4,8 @@
 #include "Picture.h"
 #include "RenderSupport.h"
 
-#include <twinmcs/io/AtomicFile.h>
+#include <twinmcs/files/AtomicFile.h>
+#include <twinmcs/model/NumberText.h>
 #include <twinmcs/render/Renderer.h>
 
 #include <ompl/util/Exception.h>
@@ -48,8 +49,8 @@ namespace twinmcs
         // As cairo writes colours in its SVG: rgb(12.2%,46.7%,70.6%).
         std::string colour(const Rgb &c)
         {
-            return "rgb(" + detail::formatNumber("%.1f%%", 100.0 * c.r) + "," +
-                   detail::formatNumber("%.1f%%", 100.0 * c.g) + "," + detail::formatNumber("%.1f%%", 100.0 * c.b) +
+            return "rgb(" + detail::printfNumber("%.1f%%", 100.0 * c.r) + "," +
+                   detail::printfNumber("%.1f%%", 100.0 * c.g) + "," + detail::printfNumber("%.1f%%", 100.0 * c.b) +
                    ")";
         }
 
@@ -254,7 +255,7 @@ namespace twinmcs
                     keyTimes = "0;" + from + ";" + to + ";1";
                 }
                 svg += std::string("<text visibility=\"") + (k == 0 ? "visible" : "hidden") + "\">t = " +
-                       detail::formatNumber("%.2f", timeline.time(k)) +
+                       detail::printfNumber("%.2f", timeline.time(k)) +
                        " s<animate attributeName=\"visibility\" values=\"" + values + "\" keyTimes=\"" + keyTimes +
                        "\" calcMode=\"discrete\"" + timeline.timing() + "/></text>\n";
             }
@@ -265,15 +266,15 @@ namespace twinmcs
         {
             if (!(std::isfinite(options.scale) && options.scale > 0.0))
                 throw ompl::Exception("the animation scale must be finite and positive, got " +
-                                      detail::formatNumber("%g", options.scale));
+                                      formatNumber(options.scale));
             if (!(options.fps > 0.0 && options.fps <= kMaxAnimationFps))
                 throw ompl::Exception("the animation fps must be in (0, " +
-                                      detail::formatNumber("%g", kMaxAnimationFps) + "], got " +
-                                      detail::formatNumber("%g", options.fps));
+                                      formatNumber(kMaxAnimationFps) + "], got " +
+                                      formatNumber(options.fps));
             if (!(options.speed > 0.0 && options.speed <= kMaxAnimationSpeed))
                 throw ompl::Exception("the animation speed must be in (0, " +
-                                      detail::formatNumber("%g", kMaxAnimationSpeed) + "], got " +
-                                      detail::formatNumber("%g", options.speed));
+                                      formatNumber(kMaxAnimationSpeed) + "], got " +
+                                      formatNumber(options.speed));
         }
     }  // namespace
 
@@ -304,8 +305,8 @@ namespace twinmcs
         svg += "<title>" + escaped(scenario.name() + ": " + plan.planner + " plan, " + toString(plan.status)) +
                "</title>\n";
         svg += "<desc>twinmcs animation: " + std::to_string(timeline.count()) + " key frames over " +
-               detail::formatNumber("%.2f", timeline.time(timeline.count() - 1)) + " s of plan time, played at " +
-               detail::formatNumber("%g", options.speed) + "x, repeating</desc>\n";
+               detail::printfNumber("%.2f", timeline.time(timeline.count() - 1)) + " s of plan time, played at " +
+               detail::printfNumber("%g", options.speed) + "x, repeating</desc>\n";
         svg += "<g id=\"twinmcs-ground\">\n" + embedded(ground.bytes, "twinmcs-ground-") + "</g>\n";
         svg += movingObstacles(scenario, frame, timeline);
         svg += "<g id=\"twinmcs-marks\">\n" + embedded(marks.bytes, "twinmcs-marks-") + "</g>\n";

@@ -37,7 +37,7 @@ namespace twinmcs::detail
                 lines.push_back({clock, Legend::Line::Kind::Clock, std::nullopt});
             else if (options.time >= 0.0)
                 lines.push_back(
-                    {"t = " + formatNumber("%.2f", options.time) + " s", Legend::Line::Kind::Text, std::nullopt});
+                    {"t = " + printfNumber("%.2f", options.time) + " s", Legend::Line::Kind::Text, std::nullopt});
 
             std::vector<std::string> names;
             for (const PairSpec &spec : scenario.pairs())
@@ -56,7 +56,7 @@ namespace twinmcs::detail
                     {
                         const auto length = metrics->second.find("path_length");
                         if (length != metrics->second.end())
-                            text += "   path " + formatNumber("%.1f", length->second) + " px";
+                            text += "   path " + printfNumber("%.1f", length->second) + " px";
                     }
                 }
                 lines.push_back({text, Legend::Line::Kind::Text, pairColour(k)});

@@ -130,7 +130,7 @@ namespace twinmcs::detail
             const double duration = std::max(displayDuration(planned), options.time);
             if (layer == PictureLayer::LegendWithClock)
             {
-                const std::string widest = "t = " + formatNumber("%.2f", duration) + " s";
+                const std::string widest = "t = " + printfNumber("%.2f", duration) + " s";
                 return Legend(scenario, plan, planned, options, widest).draw(canvas);
             }
             const SceneDrawing scene(canvas, scenario);

@@ -2,6 +2,7 @@
 #include "RenderSupport.h"
 
 #include <twinmcs/model/ModelError.h>
+#include <twinmcs/model/NumberText.h>
 #include <twinmcs/render/Renderer.h>
 
 #include <ompl/util/Exception.h>
@@ -59,7 +60,7 @@ namespace twinmcs::detail
         return {pose.center - a - n, pose.center + a - n, pose.center + a + n, pose.center - a + n};
     }
 
-    std::string formatNumber(const char *format, double value)
+    std::string printfNumber(const char *format, double value)
     {
         char text[64];
         std::snprintf(text, sizeof text, format, value);
@@ -88,7 +89,7 @@ namespace twinmcs::detail
     {
         const double side = std::round(worldLength * scale);
         if (!(side >= 1.0 && side <= kMaxImageSide))
-            throw ompl::Exception(std::string("the image ") + what + " would be " + formatNumber("%.0f", side) +
+            throw ompl::Exception(std::string("the image ") + what + " would be " + formatNumber(side) +
                                   " px; it must be 1 to " + std::to_string(kMaxImageSide) + " (change the scale)");
         return static_cast<int>(side);
     }

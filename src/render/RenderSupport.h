@@ -121,8 +121,8 @@ namespace twinmcs::detail
     /** The corners of the stick rectangle of `pose`, `width` px wide (world px, counter-clockwise). */
     std::array<Vec2, 4> stickCorners(const PairPose &pose, double width);
 
-    /** `value` printed with the printf `format` (one double conversion). */
-    std::string formatNumber(const char *format, double value);
+    /** `value` printed with the printf `format` (one double conversion), for drawn text; messages use formatNumber(). */
+    std::string printfNumber(const char *format, double value);
 
     using ImageFormat = twinmcs::ImageFormat;
 

@@ -4,7 +4,8 @@
 #include "Picture.h"
 #include "RenderSupport.h"
 
-#include <twinmcs/io/AtomicFile.h>
+#include <twinmcs/files/AtomicFile.h>
+#include <twinmcs/model/NumberText.h>
 
 #include <ompl/util/Exception.h>
 
@@ -20,10 +21,10 @@ namespace twinmcs
         {
             if (!(std::isfinite(options.scale) && options.scale > 0.0))
                 throw ompl::Exception("the render scale must be finite and positive, got " +
-                                      detail::formatNumber("%g", options.scale));
+                                      formatNumber(options.scale));
             if (!std::isfinite(options.time))
                 throw ompl::Exception("the render time must be finite, got " +
-                                      detail::formatNumber("%g", options.time));
+                                      formatNumber(options.time));
         }
 
         // `path` with "-NNNN" inserted before its ending (which imageFormatOf() has found).
@@ -63,7 +64,7 @@ namespace twinmcs
         checkOptions(options);
         if (options.time >= 0.0)
             throw ompl::Exception("every frame has its own time; the render time must be negative, got " +
-                                  detail::formatNumber("%g", options.time));
+                                  formatNumber(options.time));
         const int width = detail::imageSide(scenario.bounds().width(), options.scale, "width");
         const int height = detail::imageSide(scenario.bounds().height(), options.scale, "height");
         const double duration = detail::displayDuration(detail::plannedPairs(scenario, &plan));

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // An interrupted command leaves either the old output file or none, never a truncated one. A fault injected
-// between writing the temporary file and renaming it (TWINMCS_FAULT_BEFORE_RENAME, twinmcs/io/AtomicFile.h)
+// between writing the temporary file and renaming it (TWINMCS_FAULT_BEFORE_RENAME, twinmcs/files/AtomicFile.h)
 // kills the process there: the old plan file is intact, no new one appears, the complete new content is in the
 // temporary file, and a bench so killed has no report; a plan command killed while planning leaves the old plan.
 #define BOOST_TEST_MODULE atomic_outputs
@@ -53,7 +53,7 @@ namespace
 
 namespace
 {
-    /** Sets TWINMCS_FAULT_BEFORE_RENAME (see twinmcs/io/AtomicFile.h) while it exists. */
+    /** Sets TWINMCS_FAULT_BEFORE_RENAME (see twinmcs/files/AtomicFile.h) while it exists. */
     struct FaultBeforeRename
     {
         explicit FaultBeforeRename(const std::string &fileName)
