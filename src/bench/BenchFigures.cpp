@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include <twinmcs/bench/BenchFigures.h>
 
+#include <twinmcs/bench/BenchStatistics.h>
 #include <twinmcs/io/AtomicFile.h>
 
 #include <algorithm>
@@ -63,7 +64,7 @@ namespace twinmcs
                 for (const std::size_t count : counts)
                 {
                     figure.chart.groups.push_back(std::to_string(count));
-                    std::vector<SampleStatistics> bars;
+                    std::vector<std::vector<double>> bars;
                     for (const std::string &planner : planners)
                     {
                         std::vector<const RunRecord *> runs;
@@ -71,14 +72,14 @@ namespace twinmcs
                             if (record.spec().dynamic == dynamic && record.spec().obstacleCount == count &&
                                 record.spec().planner == planner)
                                 runs.push_back(&record);
-                        bars.push_back(SampleStatistics::of(successfulValues(runs, kind.metric)));
+                        bars.push_back(successfulValues(runs, kind.metric));
                     }
-                    figure.chart.values.push_back(std::move(bars));
+                    figure.chart.samples.push_back(std::move(bars));
                 }
                 figure.caption = "Fig. " + std::to_string(2 * k + (dynamic ? 2 : 1)) + " layout: " +
                                  figure.chart.title + " (" + metricLabel(kind.metric) +
-                                 ", mean over the successful runs of each run's mean over its pairs; error bars: "
-                                 "sample standard deviation)";
+                                 "; each successful run gives its mean over its pairs; " + barChartExplanation() +
+                                 ")";
                 figures_.push_back(std::move(figure));
             }
         std::sort(figures_.begin(), figures_.end(),

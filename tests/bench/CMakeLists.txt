@@ -2,7 +2,7 @@
 twinmcs_add_test(test_bench_run_table SOURCES test_run_table.cpp LIBS twinmcs_bench)
 twinmcs_add_test(test_bench_report SOURCES test_bench_report.cpp LIBS twinmcs_bench)
 twinmcs_add_test(test_bench_benchmark_log_writer SOURCES test_benchmark_log_writer.cpp LIBS twinmcs_bench)
-twinmcs_add_test(test_bench_figures SOURCES test_bench_figures.cpp LIBS twinmcs_bench PkgConfig::Cairo)
+twinmcs_add_test(test_bench_figures SOURCES test_bench_figures.cpp LIBS twinmcs_bench)
 # Runs child processes: fake planners (shell scripts) and the real tool ($TWINMCS_CLI).
 twinmcs_add_test(test_bench_runner SOURCES test_bench_runner.cpp LIBS twinmcs_bench)
 twinmcs_add_test(test_bench_output_folder SOURCES test_bench_output_folder.cpp LIBS twinmcs_bench)

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 
-#include <twinmcs/bench/BarChart.h>
 #include <twinmcs/bench/RunRecord.h>
+#include <twinmcs/render/BarChart.h>
 
 #include <string>
 #include <vector>
@@ -24,9 +24,9 @@ namespace twinmcs
      * The bench's figures in the layout of the paper's Figs. 1-10: for path traveled (Figs. 1, 2), turns
      * (3, 4), steps (5, 6), path deviation (7, 8) and overall performance (9, 10), one chart for the static
      * and one for the dynamic scenarios (with moving obstacles), each present only if the bench ran such a
-     * scenario. x: the scenarios' obstacle counts; one bar per planner (the records' order); height: the mean,
-     * over the successful runs on scenarios with that obstacle count, of each run's mean over its pairs; error
-     * bar: the sample standard deviation. Files are named "figNN-<metric>-<static|dynamic>.png", NN the
+     * scenario. x: the scenarios' obstacle counts; one bar per planner (the records' order), drawn from the
+     * sample of each successful run's mean over its pairs on scenarios with that obstacle count (median and
+     * quartiles, BarStatistics; a cross where no run succeeded). Files are named "figNN-<metric>-<static|dynamic>.png", NN the
      * paper's figure number.
      */
     class BenchFigures

@@ -1,8 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include <twinmcs/bench/BarChart.h>
+#include <twinmcs/render/BarChart.h>
 #include <twinmcs/render/Palette.h>
-
-#include "TextFormat.h"
 
 #include <ompl/util/Exception.h>
 
@@ -11,6 +9,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <memory>
 
 namespace twinmcs
@@ -35,6 +34,7 @@ namespace twinmcs
         constexpr double kCapHalfWidth = 4.0;
         constexpr int kTargetTicks = 6;
         constexpr double kHalfTurn = 3.14159265358979323846;
+        constexpr const char *kMissingLabel = "no value";
 
         struct CairoDeleter
         {
@@ -103,44 +103,115 @@ namespace twinmcs
         std::string tickLabel(double value, double step)
         {
             const int digits = step >= 1.0 ? 0 : static_cast<int>(std::ceil(-std::log10(step)));
-            const std::string label = formatFixed(value, digits);
+            char buffer[64];
+            std::snprintf(buffer, sizeof buffer, "%.*f", digits, value);
+            const std::string label = buffer;
             return label == "-0" ? "0" : label;
+        }
+
+        // The value at fraction p of the sorted sample, interpolated linearly (type 7).
+        double quantile(const std::vector<double> &sorted, double p)
+        {
+            const double at = p * static_cast<double>(sorted.size() - 1);
+            const std::size_t below = static_cast<std::size_t>(std::floor(at));
+            const std::size_t above = std::min(below + 1, sorted.size() - 1);
+            const double t = at - static_cast<double>(below);
+            return sorted[below] + t * (sorted[above] - sorted[below]);
+        }
+
+        // Draws a small cross centred at (x, y) for a missing cell.
+        void cross(cairo_t *cr, double x, double y, double half)
+        {
+            setColour(cr, kMuted);
+            cairo_set_line_width(cr, 1.5);
+            cairo_move_to(cr, x - half, y - half);
+            cairo_line_to(cr, x + half, y + half);
+            cairo_move_to(cr, x - half, y + half);
+            cairo_line_to(cr, x + half, y - half);
+            cairo_stroke(cr);
+        }
+
+        std::vector<std::vector<BarStatistics>> statisticsOf(const BarChart &chart)
+        {
+            if (chart.groups.empty() || chart.series.empty())
+                throw ompl::Exception("drawBarChartPng", "a chart needs at least one group and one series");
+            if (chart.samples.size() != chart.groups.size())
+                throw ompl::Exception("drawBarChartPng", "samples has " + std::to_string(chart.samples.size()) +
+                                                             " groups, expected " + std::to_string(chart.groups.size()));
+            std::vector<std::vector<BarStatistics>> bars;
+            for (const auto &group : chart.samples)
+            {
+                if (group.size() != chart.series.size())
+                    throw ompl::Exception("drawBarChartPng", "a group has " + std::to_string(group.size()) +
+                                                                 " samples, expected " +
+                                                                 std::to_string(chart.series.size()));
+                bars.emplace_back();
+                for (const std::vector<double> &sample : group)
+                    bars.back().push_back(BarStatistics::of(sample));
+            }
+            return bars;
+        }
+
+        BarChartAxis axisOf(const std::vector<std::vector<BarStatistics>> &bars)
+        {
+            double low = 0.0, high = 0.0;
+            for (const auto &group : bars)
+                for (const BarStatistics &s : group)
+                    if (s.count > 0)
+                    {
+                        low = std::min(low, s.lowerQuartile);
+                        high = std::max(high, s.upperQuartile);
+                    }
+            if (high - low <= 0.0)
+                high = low + 1.0;
+            BarChartAxis axis;
+            axis.step = niceStep(high - low);
+            axis.low = std::floor(low / axis.step + 1e-9) * axis.step;
+            axis.high = std::ceil(high / axis.step - 1e-9) * axis.step;
+            return axis;
         }
     }  // namespace
 
+    BarStatistics BarStatistics::of(std::vector<double> values)
+    {
+        for (const double v : values)
+            if (!std::isfinite(v))
+                throw ompl::Exception("BarStatistics", "a bar's value is not finite");
+        BarStatistics s;
+        s.count = values.size();
+        if (values.empty())
+            return s;
+        std::sort(values.begin(), values.end());
+        s.median = quantile(values, 0.5);
+        s.lowerQuartile = quantile(values, 0.25);
+        s.upperQuartile = quantile(values, 0.75);
+        return s;
+    }
+
+    std::string barChartExplanation()
+    {
+        return "bars: median; whiskers: first to third quartile (linear interpolation); a cross: no value";
+    }
+
+    BarChartAxis barChartAxis(const BarChart &chart)
+    {
+        return axisOf(statisticsOf(chart));
+    }
+
     std::string drawBarChartPng(const BarChart &chart, int width, int height)
     {
-        if (chart.groups.empty() || chart.series.empty())
-            throw ompl::Exception("drawBarChartPng", "a chart needs at least one group and one series");
-        if (chart.values.size() != chart.groups.size())
-            throw ompl::Exception("drawBarChartPng", "values has " + std::to_string(chart.values.size()) +
-                                                         " groups, expected " + std::to_string(chart.groups.size()));
-        double low = 0.0, high = 0.0;
-        for (const auto &group : chart.values)
-        {
-            if (group.size() != chart.series.size())
-                throw ompl::Exception("drawBarChartPng", "a group has " + std::to_string(group.size()) +
-                                                             " values, expected " + std::to_string(chart.series.size()));
-            for (const SampleStatistics &s : group)
-            {
-                if (!std::isfinite(s.mean) || !std::isfinite(s.stddev))
-                    throw ompl::Exception("drawBarChartPng", "a bar's mean or deviation is not finite");
-                if (s.count == 0)
-                    continue;
-                low = std::min({low, s.mean, s.mean - s.stddev});
-                high = std::max({high, s.mean, s.mean + s.stddev});
-            }
-        }
+        const std::vector<std::vector<BarStatistics>> bars = statisticsOf(chart);
         for (const int side : {width, height})
             if (side < kMinChartSide || side > kMaxChartSide)
                 throw ompl::Exception("drawBarChartPng", "a chart side must be " + std::to_string(kMinChartSide) +
                                                              " to " + std::to_string(kMaxChartSide) + " px, got " +
                                                              std::to_string(side));
-        if (high - low <= 0.0)
-            high = low + 1.0;
-        const double step = niceStep(high - low);
-        low = std::floor(low / step + 1e-9) * step;
-        high = std::ceil(high / step - 1e-9) * step;
+        const BarChartAxis axis = axisOf(bars);
+        const double low = axis.low, high = axis.high, step = axis.step;
+        bool anyMissing = false;
+        for (const auto &group : bars)
+            for (const BarStatistics &s : group)
+                anyMissing = anyMissing || s.count == 0;
 
         SurfacePtr surface(cairo_image_surface_create(CAIRO_FORMAT_RGB24, width, height));
         checkStatus(cairo_surface_status(surface.get()));
@@ -154,6 +225,8 @@ namespace twinmcs
             double legendWidth = 0.0;
             for (const std::string &name : chart.series)
                 legendWidth = std::max(legendWidth, textWidth(cr, name, kTickSize));
+            if (anyMissing)
+                legendWidth = std::max(legendWidth, textWidth(cr, kMissingLabel, kTickSize));
             legendWidth += kLegendSwatch + 8.0 + 2.0 * kLegendGap;
             const double left = kMarginLeft;
             const double right = std::max(left + 100.0, width - legendWidth);
@@ -187,22 +260,23 @@ namespace twinmcs
                 const double groupLeft = left + groupWidth * (static_cast<double>(g) + (1.0 - kGroupFill) / 2.0);
                 for (std::size_t s = 0; s < chart.series.size(); ++s)
                 {
-                    const SampleStatistics &value = chart.values[g][s];
+                    const BarStatistics &value = bars[g][s];
                     const double x = groupLeft + barWidth * static_cast<double>(s);
                     const double centre = x + barWidth / 2.0;
+                    const double base = yOf(0.0 < low ? low : 0.0);
+                    const double cap = std::min(kCapHalfWidth, barWidth / 3.0);
                     if (value.count == 0)
                     {
-                        text(cr, "n/a", centre, yOf(std::max(low, 0.0)) - 4.0, kTickSize * 0.8, Align::Centre, kMuted);
+                        cross(cr, centre, base - cap - 2.0, cap);
                         continue;
                     }
-                    const double y0 = yOf(0.0 < low ? low : 0.0), y1 = yOf(value.mean);
+                    const double y1 = yOf(value.median);
                     setColour(cr, kTableau10[s % kTableau10.size()]);
-                    cairo_rectangle(cr, x + 1.0, std::min(y0, y1), barWidth - 2.0, std::fabs(y1 - y0));
+                    cairo_rectangle(cr, x + 1.0, std::min(base, y1), barWidth - 2.0, std::fabs(y1 - base));
                     cairo_fill(cr);
-                    if (value.count >= 2 && value.stddev > 0.0)
+                    if (value.upperQuartile > value.lowerQuartile)
                     {
-                        const double ya = yOf(value.mean - value.stddev), yb = yOf(value.mean + value.stddev);
-                        const double cap = std::min(kCapHalfWidth, barWidth / 3.0);
+                        const double ya = yOf(value.lowerQuartile), yb = yOf(value.upperQuartile);
                         setColour(cr, kText);
                         cairo_set_line_width(cr, 1.2);
                         cairo_move_to(cr, centre, ya);
@@ -249,6 +323,13 @@ namespace twinmcs
                 cairo_fill(cr);
                 text(cr, chart.series[s], legendLeft + kLegendSwatch + 8.0, y + kLegendSwatch - 2.0, kTickSize,
                      Align::Left, kText);
+            }
+            if (anyMissing)
+            {
+                const double y = top + kLegendLine * static_cast<double>(chart.series.size());
+                cross(cr, legendLeft + kLegendSwatch / 2.0, y + kLegendSwatch / 2.0, kCapHalfWidth);
+                text(cr, kMissingLabel, legendLeft + kLegendSwatch + 8.0, y + kLegendSwatch - 2.0, kTickSize,
+                     Align::Left, kMuted);
             }
             checkStatus(cairo_status(cr));
         }
