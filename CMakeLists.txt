@@ -38,6 +38,7 @@ add_subdirectory(src/metrics)
 add_subdirectory(src/planners)
 add_subdirectory(src/render)
 add_subdirectory(src/bench)
+add_subdirectory(src/worlds)
 
 # The installed library: every component's objects in one shared library.
 add_library(twinmcs SHARED src/Library.cpp)

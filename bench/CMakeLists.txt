@@ -9,7 +9,7 @@ target_compile_options(discrete_vs_certified PRIVATE -Wall -Wextra)
 target_link_libraries(discrete_vs_certified PRIVATE twinmcs_planners twinmcs_io)
 add_executable(bench_scale bench_scale.cpp)
 target_compile_options(bench_scale PRIVATE -Wall -Wextra)
-target_link_libraries(bench_scale PRIVATE twinmcs_planners twinmcs_io)
+target_link_libraries(bench_scale PRIVATE twinmcs_worlds twinmcs_planners twinmcs_io)
 if(TWINMCS_BUILD_TESTS)
   # Smoke only (no timing assertions): the smallest worlds, so that the benchmark keeps building and running.
   add_test(NAME bench_scale_smoke

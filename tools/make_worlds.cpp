@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The world generator: writes the worlds of tools/Worlds.h (docs/scenarios.md, "Generated worlds") into a
-// directory, one YAML file each:
+// Writes the shipped worlds (shippedWorldRequests() of src/worlds, docs/scenarios.md, "Generated worlds") into
+// a directory, one YAML file each, as `twinmcs generate` writes them:
 //   build/tools/twinmcs_make_worlds [--no-check] OUT_DIR
 // Unless --no-check is given, every world is checked first, and nothing is written (exit 1) if a check fails:
 // - its file text loads through parseScenario and writes back to the same text (the file obeys the format
@@ -10,14 +10,13 @@
 //   which PlanValidator accepts. Each plan runs in a child process of its own, so that OMPL is seeded
 //   before its first random generator exists, as in `twinmcs plan --planner rrtconnect --seed 1`.
 // Exit 0 when written, 1 when a check or a write fails, 2 for a bad command line.
-#include "Worlds.h"
-
 #include <twinmcs/io/AtomicFile.h>
 #include <twinmcs/io/ScenarioLoader.h>
 #include <twinmcs/io/ScenarioWriter.h>
 #include <twinmcs/planners/ScenarioPlanner.h>
 #include <twinmcs/planners/ScenarioSetup.h>
 #include <twinmcs/validity/PlanValidator.h>
+#include <twinmcs/worlds/WorldGenerator.h>
 
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/util/Console.h>
@@ -157,10 +156,13 @@ namespace twinmcs
             const std::filesystem::path outDir = operands.front();
             ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
 
-            const std::vector<GeneratedWorld> worlds = makeWorlds();
+            std::vector<GeneratedWorld> worlds;
             std::vector<std::string> texts;
-            for (const GeneratedWorld &world : worlds)
-                texts.push_back(worldFileText(world));
+            for (const WorldRequest &request : shippedWorldRequests())
+            {
+                worlds.push_back(generateWorld(request));
+                texts.push_back(worldFileText(worlds.back(), generateCommand(request)));
+            }
 
             bool good = true;
             if (check)

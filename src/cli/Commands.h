@@ -26,4 +26,8 @@ namespace twinmcs
     int runRenderCommand(const std::vector<std::string> &args);
     /** `twinmcs bench --scenarios FILE... --planners NAME,NAME... [options] --out DIR`. */
     int runBenchCommand(const std::vector<std::string> &args);
+    /** `twinmcs import-map MAP.yaml --pair SX,SY,SH,GX,GY,GH [--pair ...] --out SCENARIO.yaml [options]`. */
+    int runImportMapCommand(const std::vector<std::string> &args);
+    /** `twinmcs generate KIND [--seed N] [options] --out SCENARIO.yaml`. */
+    int runGenerateCommand(const std::vector<std::string> &args);
 }  // namespace twinmcs

@@ -26,6 +26,10 @@ namespace
         "  bench --scenarios FILE... --planners NAME,NAME... [--seeds N] [--time-limit S] [--jobs J]\n"
         "        [--param [PLANNER:]KEY=VALUE ...] [--iterations N] [--memory-limit MB] [--kill-after S] [--force]\n"
         "        --out DIR\n"
+        "  import-map MAP.yaml --pair SX,SY,SH,GX,GY,GH [--pair ...] --out SCENARIO.yaml [--unknown occupied|free]\n"
+        "             [--robot-radius M] [--stick-length M] [--stick-width M] [--max-speed M/S] [--name NAME]\n"
+        "  generate KIND [--seed N] [--obstacles N] [--pairs P] [--moving] [--query Q] [--columns C] [--rows R]\n"
+        "           --out SCENARIO.yaml\n"
         "SCENARIO and PLAN.json may be - (standard input, once per command); plan --out - and render --out -\n"
         "write to standard output.\n"
         "Run 'twinmcs <command> --help' for the options of a command.\n";
@@ -80,6 +84,10 @@ int main(int argc, char **argv)
         return twinmcs::runRenderCommand(args);
     if (command == "bench")
         return twinmcs::runBenchCommand(args);
+    if (command == "import-map")
+        return twinmcs::runImportMapCommand(args);
+    if (command == "generate")
+        return twinmcs::runGenerateCommand(args);
     if (command == "help")
     {
         std::cout << kUsage;

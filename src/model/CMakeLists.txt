@@ -2,5 +2,5 @@
 configure_file(Version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/Version.cpp @ONLY)
 twinmcs_add_component(model
   SOURCES ModelError.cpp WorldBounds.cpp RobotSpec.cpp StickSpec.cpp ObstacleMotion.cpp Obstacle.cpp
-          PairSpec.cpp Scenario.cpp PairTrajectory.cpp Plan.cpp ${CMAKE_CURRENT_BINARY_DIR}/Version.cpp
+          PairSpec.cpp Scenario.cpp PairTrajectory.cpp Plan.cpp OccupancyMap.cpp ${CMAKE_CURRENT_BINARY_DIR}/Version.cpp
   PUBLIC_DEPS ompl::ompl Eigen3::Eigen)

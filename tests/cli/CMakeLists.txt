@@ -21,3 +21,4 @@ twinmcs_add_test(test_cli_paper_reading_reproduces SOURCES test_paper_reading_re
 # there in test_planners_static_plans_unchanged).
 set_tests_properties(test_cli_paper_reading_reproduces PROPERTIES TIMEOUT 900 COST 50 LABELS golden)
 twinmcs_add_test(test_cli_conventions SOURCES test_cli_conventions.cpp LIBS twinmcs Boost::filesystem)
+twinmcs_add_test(test_cli_import_and_generate SOURCES test_import_and_generate.cpp LIBS twinmcs Boost::filesystem)
