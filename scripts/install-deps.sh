@@ -16,6 +16,7 @@ packages=(
   python3-pytest python3-matplotlib                # its tests (tests/python) and example (examples/plan_and_plot.py)
   python3-jsonschema python3-yaml                  # tests/schemas/ (test_schemas)
   doxygen                           # the API reference (the docs target)
+  chromium                          # headless browser for the HTML viewer test (tests/render, test_cli_viewer)
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -21,4 +21,16 @@ namespace twinmcs
                            path << " is missing: install the Debian package ompl-demos (scripts/install-deps.sh)");
         return path;
     }
+
+    /**
+     * The path of Debian's headless-capable Chromium (package chromium), which the viewer tests open HTML files
+     * with. Fails the calling test case (BOOST_TEST_REQUIRE) if it is not installed.
+     */
+    inline std::string chromiumBrowser()
+    {
+        const std::string path = "/usr/bin/chromium";
+        BOOST_TEST_REQUIRE(std::filesystem::exists(path),
+                           path << " is missing: install the Debian package chromium (scripts/install-deps.sh)");
+        return path;
+    }
 }  // namespace twinmcs

@@ -6,7 +6,9 @@
 #include <twinmcs/io/PlanError.h>
 #include <twinmcs/io/ScenarioError.h>
 #include <twinmcs/model/ModelError.h>
+#include <twinmcs/io/AtomicFile.h>
 #include <twinmcs/render/AnimatedSvg.h>
+#include <twinmcs/render/HtmlViewer.h>
 #include <twinmcs/render/Renderer.h>
 
 #include <ompl/util/Exception.h>
@@ -119,6 +121,26 @@ namespace twinmcs
             }
         }
 
+        // --out FILE.html (or --format html): the viewer page, which takes --plan and none of the picture options.
+        bool viewerRequested(const CommandLine &line, const std::string &planPath, const std::string &outPath,
+                             const std::string &format)
+        {
+            const bool viewer = (line.given("format") && format == "html") ||
+                                (outPath != kStandardStream && endingOf(outPath) == ".html");
+            if (!viewer)
+                return false;
+            if ((line.given("format") && format != "html") ||
+                (outPath != kStandardStream && endingOf(outPath) != ".html"))
+                throw po::error("--format " + format + " does not match --out '" + outPath + "'");
+            if (planPath.empty())
+                throw po::error("--out FILE.html writes the viewer of a plan: give --plan");
+            for (const char *option : {"scale", "time", "animate", "fps", "speed", "frames"})
+                if (line.given(option))
+                    throw po::error(std::string("--") + option +
+                                    " does not apply to the viewer (--out FILE.html), which has its own controls");
+            return true;
+        }
+
         bool fitsImage(double worldLength, double scale)
         {
             const double side = std::round(worldLength * scale);
@@ -142,8 +164,8 @@ namespace twinmcs
         line.options()("plan", po::value(&planPath)->value_name("PLAN.json"),
                        "plan file whose paths to draw; - reads standard input")(
             "out", po::value(&outPath)->required()->value_name("FILE"),
-            "image to write: FILE.png or FILE.svg, or - for standard output (with --format)")(
-            "format", po::value(&format)->value_name("png|svg"),
+            "image to write: FILE.png or FILE.svg, the viewer FILE.html, or - for standard output (with --format)")(
+            "format", po::value(&format)->value_name("png|svg|html"),
             "image format: required with --out -, else taken from --out's ending")(
             "scale", po::value(&renderOptions.scale)->default_value(renderOptions.scale)->value_name("S"),
             "image pixels per world pixel")(
@@ -157,19 +179,29 @@ namespace twinmcs
             "frames", po::value(&frames)->value_name("N"),
             "write N PNG frames DIR/prefix-0000.png ... over the plan (needs --plan and --out DIR/prefix.png)");
         ImageFormat imageFormatChosen = ImageFormat::Png;
+        bool viewer = false;
         try
         {
             if (!line.parse(args))
                 return kExitOk;
             checkOneStandardInput({{"SCENARIO", scenarioPath}, {"--plan", planPath}});
-            if (!(std::isfinite(renderOptions.scale) && renderOptions.scale > 0.0))
-                throw po::error("--scale must be positive, got " + text(renderOptions.scale));
-            imageFormatChosen = imageFormat(outPath, format, line.given("format"));
-            if (line.given("time") && !(std::isfinite(renderOptions.time) && renderOptions.time >= 0.0))
-                throw po::error("--time must be finite and >= 0, got " + text(renderOptions.time));
-            checkMotionOptions(line, planPath, outPath, imageFormatChosen, animate, animation, frames);
-            if (outPath != kStandardStream)
-                checkOutputPath("out", outPath);
+            viewer = viewerRequested(line, planPath, outPath, format);
+            if (viewer)
+            {
+                if (outPath != kStandardStream)
+                    checkOutputPath("out", outPath);
+            }
+            else
+            {
+                if (!(std::isfinite(renderOptions.scale) && renderOptions.scale > 0.0))
+                    throw po::error("--scale must be positive, got " + text(renderOptions.scale));
+                imageFormatChosen = imageFormat(outPath, format, line.given("format"));
+                if (line.given("time") && !(std::isfinite(renderOptions.time) && renderOptions.time >= 0.0))
+                    throw po::error("--time must be finite and >= 0, got " + text(renderOptions.time));
+                checkMotionOptions(line, planPath, outPath, imageFormatChosen, animate, animation, frames);
+                if (outPath != kStandardStream)
+                    checkOutputPath("out", outPath);
+            }
         }
         catch (const po::error &e)
         {
@@ -194,6 +226,31 @@ namespace twinmcs
         {
             std::cerr << "twinmcs render: " << e.what() << "\n";
             return kExitUsage;
+        }
+        if (viewer)
+        {
+            try
+            {
+                const std::string page = writeHtmlViewer(*scenario, *plan);
+                if (outPath != kStandardStream)
+                    writeFileAtomically(outPath, page, "twinmcs render");
+                else if (!writeStandardOutput(page))
+                {
+                    std::cerr << "twinmcs render: " << kStdoutName << ": cannot write\n";
+                    return kExitFailure;
+                }
+                return kExitOk;
+            }
+            catch (const ModelError &e)
+            {
+                std::cerr << "twinmcs render: " << inputName(planPath) << ": " << e.what() << "\n";
+                return kExitUsage;
+            }
+            catch (const ompl::Exception &e)
+            {
+                std::cerr << e.what() << "\n";
+                return kExitFailure;
+            }
         }
         if (!fitsImage(scenario->bounds().width(), renderOptions.scale) ||
             !fitsImage(scenario->bounds().height(), renderOptions.scale))

@@ -22,3 +22,4 @@ twinmcs_add_test(test_cli_paper_reading_reproduces SOURCES test_paper_reading_re
 set_tests_properties(test_cli_paper_reading_reproduces PROPERTIES TIMEOUT 900 COST 50 LABELS golden)
 twinmcs_add_test(test_cli_conventions SOURCES test_cli_conventions.cpp LIBS twinmcs Boost::filesystem)
 twinmcs_add_test(test_cli_import_and_generate SOURCES test_import_and_generate.cpp LIBS twinmcs Boost::filesystem)
+twinmcs_add_test(test_cli_viewer SOURCES test_viewer.cpp LIBS twinmcs Boost::filesystem nlohmann_json::nlohmann_json)
