@@ -111,7 +111,7 @@ namespace twinmcs
             return nullptr;
         }
 
-        /** The metrics table: one row per pair, one column per metric any pair has. */
+        /** The metrics table: one column per pair, one row per metric any pair has. */
         std::string metricsTable(const Plan &plan, const std::vector<detail::PlannedPair> &pairs)
         {
             std::vector<std::string> keys;
@@ -120,17 +120,17 @@ namespace twinmcs
                     if (std::find(keys.begin(), keys.end(), key) == keys.end())
                         keys.push_back(key);
             std::ostringstream out;
-            out << "<table id=\"metrics\"><tr><th>pair</th>";
-            for (const std::string &key : keys)
-                out << "<th>" << html(key) << "</th>";
-            out << "</tr>\n";
+            out << "<table id=\"metrics\"><tr><th>metric</th>";
             for (const detail::PlannedPair &pair : pairs)
+                out << "<th><span class=\"swatch\" style=\"background:" << colour(pair.colour) << "\"></span>"
+                    << html(pair.name) << "</th>";
+            out << "</tr>\n";
+            for (const std::string &key : keys)
             {
-                out << "<tr><td><span class=\"swatch\" style=\"background:" << colour(pair.colour) << "\"></span>"
-                    << html(pair.name) << "</td>";
-                const auto found = plan.metrics.find(pair.name);
-                for (const std::string &key : keys)
+                out << "<tr><td>" << html(key) << "</td>";
+                for (const detail::PlannedPair &pair : pairs)
                 {
+                    const auto found = plan.metrics.find(pair.name);
                     out << "<td>";
                     if (found != plan.metrics.end() && found->second.count(key))
                         out << html(detail::formatNumber("%.6g", found->second.at(key)));
@@ -167,8 +167,9 @@ namespace twinmcs
         for (std::size_t k = 0; k < planned.size(); ++k)
         {
             const detail::PlannedPair &p = planned[k];
+            const detail::Rgb light{0.6 + 0.4 * p.colour.r, 0.6 + 0.4 * p.colour.g, 0.6 + 0.4 * p.colour.b};
             json << (k ? "," : "") << "{\"name\":" << jsonString(p.name) << ",\"colour\":\"" << colour(p.colour)
-                 << "\",\"waypoints\":[";
+                 << "\",\"light\":\"" << colour(light) << "\",\"waypoints\":[";
             const std::vector<Waypoint> &ws = p.trajectory.waypoints();
             for (std::size_t w = 0; w < ws.size(); ++w)
             {

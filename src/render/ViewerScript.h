@@ -103,13 +103,15 @@ th:first-child, td:first-child { text-align: left; }
     ctx.closePath();
     ctx.fill();
   }
-  function pairAt(pair, ij, alpha) {
-    ctx.globalAlpha = alpha;
-    ctx.strokeStyle = pair.colour; ctx.fillStyle = pair.colour;
+  // A pair's robots and stick, filled with `fill`; the robots outlined in the pair's colour.
+  function pairAt(pair, ij, fill) {
+    ctx.strokeStyle = fill; ctx.fillStyle = fill;
     ctx.lineWidth = data.stick.width; ctx.lineCap = 'butt';
     ctx.beginPath(); ctx.moveTo(ij[0][0], ij[0][1]); ctx.lineTo(ij[1][0], ij[1][1]); ctx.stroke();
-    for (const p of ij) { ctx.beginPath(); ctx.arc(p[0], p[1], data.robot.radius, 0, 2 * PI); ctx.fill(); }
-    ctx.globalAlpha = 1;
+    ctx.strokeStyle = pair.colour; ctx.lineWidth = 1.5 / scale;
+    for (const p of ij) {
+      ctx.beginPath(); ctx.arc(p[0], p[1], data.robot.radius, 0, 2 * PI); ctx.fill(); ctx.stroke();
+    }
   }
 
   let t = 0, playing = false, frames = 0, last = 0, stopAt = Infinity;
@@ -138,10 +140,10 @@ th:first-child, td:first-child { text-align: left; }
       pair.waypoints.forEach((w, k) => (k ? ctx.lineTo : ctx.moveTo).call(ctx, (w[1] + w[3]) / 2, (w[2] + w[4]) / 2));
       ctx.stroke();
       ctx.globalAlpha = 1;
-      if (pair.start) pairAt(pair, pair.start, 0.25);
-      if (pair.goal) pairAt(pair, pair.goal, 0.25);
+      if (pair.start) pairAt(pair, pair.start, '#fff');
+      if (pair.goal) pairAt(pair, pair.goal, pair.light);
       const ij = robots(poseAt(pair.waypoints, t));
-      pairAt(pair, ij, 0.9);
+      pairAt(pair, ij, pair.colour);
       drawn.push({ name: pair.name, i: ij[0], j: ij[1] });
     }
     frames++;

@@ -14,9 +14,13 @@ namespace twinmcs
     /** An axis-aligned block of grid cells: columns [column, column + columns), rows [row, row + rows). */
     struct CellRectangle
     {
+        /** The leftmost column. */
         std::size_t column{0};
+        /** The bottom row. */
         std::size_t row{0};
+        /** Width, cells. */
         std::size_t columns{0};
+        /** Height, cells. */
         std::size_t rows{0};
     };
 
@@ -30,9 +34,13 @@ namespace twinmcs
     /** A start and a goal of one pair in the map frame: stick centres (metres) and headings (radians). */
     struct MapPairPoses
     {
+        /** The start's stick centre in the map frame, m. */
         Vec2 start{Vec2::Zero()};
+        /** The start's heading (from robot i to robot j) in the map frame, rad. */
         double startHeading{0.0};
+        /** The goal's stick centre in the map frame, m. */
         Vec2 goal{Vec2::Zero()};
+        /** The goal's heading in the map frame, rad. */
         double goalHeading{0.0};
     };
 

@@ -42,8 +42,9 @@ namespace twinmcs
         bool moving{false};
         /** The query on a circle field, from 1. */
         std::optional<std::size_t> query;
-        /** Maze size in cells. */
+        /** Maze columns (maze). */
         std::optional<std::size_t> columns;
+        /** Maze rows (maze). */
         std::optional<std::size_t> rows;
     };
 
