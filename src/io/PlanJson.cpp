@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include <twinmcs/files/AtomicFile.h>
 #include <twinmcs/io/PlanJson.h>
+
+#include <twinmcs/files/AtomicFile.h>
+#include <twinmcs/model/NumberText.h>
 
 #include "InputText.h"
 #include "MessageText.h"
@@ -14,7 +16,6 @@
 #include <filesystem>
 #include <fstream>
 #include <set>
-#include <sstream>
 #include <utility>
 #include <vector>
 
@@ -44,14 +45,6 @@ namespace twinmcs
             return path + "[" + std::to_string(k) + "]";
         }
 
-        std::string numberText(double value)
-        {
-            std::ostringstream out;
-            out.precision(17);
-            out << value;
-            return out.str();
-        }
-
         const char *typeName(const Json &value)
         {
             return value.type_name();
@@ -79,7 +72,7 @@ namespace twinmcs
                                     messageText(plan.format, kMaxQuoted) + "\"");
             if (!std::isfinite(plan.planningTime) || plan.planningTime < 0.0)
                 throw PlanError(source, "planning_time", "must be a finite number >= 0, got " +
-                                                             numberText(plan.planningTime));
+                                                             formatNumber(plan.planningTime));
             const bool carriesPaths = plan.status == PlanStatus::Exact || plan.status == PlanStatus::Approximate;
             if (carriesPaths && plan.pairs.empty())
                 throw PlanError(source, "pairs", std::string("must not be empty for status ") + toString(plan.status));
@@ -93,7 +86,7 @@ namespace twinmcs
                     for (std::size_t c = 0; c < pair.waypoints[k].size(); ++c)
                         if (!std::isfinite(pair.waypoints[k][c]))
                             throw PlanError(source, index(index(path + ".waypoints", k), c),
-                                            "must be a finite number, got " + numberText(pair.waypoints[k][c]));
+                                            "must be a finite number, got " + formatNumber(pair.waypoints[k][c]));
                 const auto metrics = plan.metrics.find(pair.name);
                 if (metrics == plan.metrics.end())
                     throw PlanError(source, join("metrics", pair.name),
@@ -107,12 +100,12 @@ namespace twinmcs
                 {
                     const std::string path = join(join("metrics", name), key);
                     if (!std::isfinite(value))
-                        throw PlanError(source, path, "must be a finite number, got " + numberText(value));
+                        throw PlanError(source, path, "must be a finite number, got " + formatNumber(value));
                     const bool count = key == "steps" || key == "turns";
                     if (count && (!isIntegralMetric(value) || value < 0.0))
-                        throw PlanError(source, path, "must be a non-negative integer, got " + numberText(value));
+                        throw PlanError(source, path, "must be a non-negative integer, got " + formatNumber(value));
                     if (key == "path_length" && value < 0.0)
-                        throw PlanError(source, path, "must be >= 0, got " + numberText(value));
+                        throw PlanError(source, path, "must be >= 0, got " + formatNumber(value));
                 }
         }
 
@@ -151,7 +144,7 @@ namespace twinmcs
                     fail(path, std::string("must be a number, got ") + typeName(value));
                 const double number = value.get<double>();
                 if (!std::isfinite(number))
-                    fail(path, "must be a finite number, got " + numberText(number));
+                    fail(path, "must be a finite number, got " + formatNumber(number));
                 return number;
             }
 
@@ -163,7 +156,7 @@ namespace twinmcs
                     fail(path, "must be a non-negative integer, got " + std::to_string(value.get<std::int64_t>()));
                 if (value.is_number())
                     fail(path, "must be a non-negative integer that fits 64 bits, got " +
-                                   numberText(value.get<double>()));
+                                   formatNumber(value.get<double>()));
                 fail(path, std::string("must be a non-negative integer, got ") + typeName(value));
             }
 
@@ -229,7 +222,7 @@ namespace twinmcs
                 plan.status = *parsed;
                 plan.planningTime = finiteNumber(member(root, "", "planning_time"), "planning_time");
                 if (plan.planningTime < 0.0)
-                    fail("planning_time", "must be >= 0, got " + numberText(plan.planningTime));
+                    fail("planning_time", "must be >= 0, got " + formatNumber(plan.planningTime));
                 if (const auto message = root.find("message"); message != root.end())
                     plan.message = string(*message, "message");
                 const Json &pairs = array(member(root, "", "pairs"), "pairs");
