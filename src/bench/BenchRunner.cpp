@@ -1,10 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include <twinmcs/bench/BenchRunner.h>
 
+#include <twinmcs/bench/RunClassifier.h>
 #include <twinmcs/io/PlanJson.h>
-#include <twinmcs/metrics/PathMetrics.h>
-#include <twinmcs/model/PairPose.h>
-#include <twinmcs/model/PairTrajectory.h>
 #include <twinmcs/validity/PlanValidator.h>
 
 #include "BenchProgress.h"
@@ -91,58 +89,6 @@ namespace twinmcs
             return last;
         }
 
-        int expectedExit(PlanStatus status)
-        {
-            switch (status)
-            {
-                case PlanStatus::Exact:
-                    return 0;
-                case PlanStatus::Approximate:
-                case PlanStatus::Timeout:
-                    return 3;
-                case PlanStatus::InvalidStart:
-                case PlanStatus::InvalidGoal:
-                    return 4;
-                case PlanStatus::Error:
-                    break;
-            }
-            return 1;
-        }
-
-        // The pairs' figures in the scenario's pair order: the plan file's metrics, computed from the waypoints
-        // for any figure the file lacks.
-        std::vector<PairRunMetrics> pairMetrics(const Scenario &scenario, const Plan &plan)
-        {
-            std::vector<PairRunMetrics> pairs;
-            for (const PairSpec &spec : scenario.pairs())
-            {
-                const auto planned = std::find_if(plan.pairs.begin(), plan.pairs.end(),
-                                                  [&](const PlanPair &p) { return p.name == spec.name(); });
-                const auto metrics = plan.metrics.find(spec.name());
-                if (planned == plan.pairs.end() || metrics == plan.metrics.end())
-                    continue;
-                std::optional<PairMetrics> computed;
-                const auto value = [&](const char *key, auto fallback) {
-                    const auto it = metrics->second.find(key);
-                    if (it != metrics->second.end())
-                        return it->second;
-                    if (!computed)
-                        computed = computePairMetrics(PairTrajectory(planned->waypoints),
-                                                      PairPose::fromPlacement(spec.goal()).center);
-                    return static_cast<double>(fallback(*computed));
-                };
-                PairRunMetrics m;
-                m.name = spec.name();
-                m.pathLength = value("path_length", [](const PairMetrics &c) { return c.pathLength; });
-                m.steps = static_cast<std::size_t>(value("steps", [](const PairMetrics &c) { return c.steps; }));
-                m.turns = static_cast<std::size_t>(value("turns", [](const PairMetrics &c) { return c.turns; }));
-                m.deviation = value("deviation", [](const PairMetrics &c) { return c.deviation; });
-                m.performance = value("performance", [](const PairMetrics &c) { return c.performance; });
-                pairs.push_back(m);
-            }
-            return pairs;
-        }
-
         struct Child
         {
             std::size_t index;
@@ -216,101 +162,29 @@ namespace twinmcs
 
         const auto finish = [&](const Child &child, int status, const rusage &usage) {
             const RunSpec &spec = specs[child.index];
-            const PlanValidator &validator = validatorOf(spec.scenario);
-            RunOutcome out;
-            out.wallTime = secondsSince(child.started);
-            out.killed = child.killed;
-            out.memoryMb = static_cast<double>(usage.ru_maxrss) / 1024.0;
-            out.logFile = logPathOf(spec);
+            ChildExit exit;
+            exit.wallTime = secondsSince(child.started);
+            exit.killed = child.killed;
+            exit.memoryMb = static_cast<double>(usage.ru_maxrss) / 1024.0;
+            exit.logFile = logPathOf(spec);
             if (WIFEXITED(status))
-                out.exitCode = WEXITSTATUS(status);
+                exit.exitCode = WEXITSTATUS(status);
             else if (WIFSIGNALED(status))
-                out.signal = WTERMSIG(status);
-            out.planningTime = out.wallTime;
-
-            std::optional<Plan> plan;
-            std::string unreadable;
+                exit.signal = WTERMSIG(status);
+            exit.lastLogLine = lastLogLine(exit.logFile);
             if (std::filesystem::exists(planPathOf(spec)))
             {
-                out.planFile = planPathOf(spec);
+                exit.planFile = planPathOf(spec);
                 try
                 {
-                    plan = readPlanFile(out.planFile);
+                    exit.plan = readPlanFile(exit.planFile);
                 }
                 catch (const std::exception &e)
                 {
-                    unreadable = e.what();
+                    exit.planError = e.what();
                 }
             }
-            const std::string logLine = lastLogLine(out.logFile);
-            const std::string seeLog = logLine.empty() ? "" : ": " + logLine;
-            if (child.killed)
-            {
-                out.status = RunStatus::Timeout;
-                out.message = "killed after " + formatFixed(out.wallTime, 1) + " s (time limit " +
-                              formatShortest(spec.timeLimit) + " s)";
-            }
-            else if (out.signal)
-            {
-                out.status = RunStatus::Crash;
-                out.message = "ended by signal " + std::to_string(*out.signal) + " (" + strsignal(*out.signal) + ")" + seeLog;
-            }
-            else if (!plan)
-            {
-                out.status = *out.exitCode == 2 ? RunStatus::Error : RunStatus::Crash;
-                out.message = "exit status " + std::to_string(*out.exitCode) +
-                              (unreadable.empty() ? ", no plan file" : ", unreadable plan file: " + unreadable) + seeLog;
-            }
-            else if (plan->scenario != spec.scenario || plan->planner != spec.planner || plan->seed != spec.seed)
-            {
-                out.status = RunStatus::Crash;
-                out.message = "the plan file is for scenario '" + plan->scenario + "', planner '" + plan->planner +
-                              "', seed " + std::to_string(plan->seed);
-            }
-            else if (*out.exitCode != expectedExit(plan->status))
-            {
-                out.status = RunStatus::Crash;
-                out.message = std::string("exit status ") + std::to_string(*out.exitCode) + " does not match plan status " +
-                              toString(plan->status) + seeLog;
-            }
-            else
-            {
-                out.status = runStatusOf(plan->status);
-                out.planningTime = plan->planningTime;
-                out.message = plan->message;
-                if (out.status == RunStatus::Exact || out.status == RunStatus::Approximate)
-                {
-                    out.pairs = pairMetrics(validator.scenario(), *plan);
-                    // The planner's evaluation count, written by planScenario into every pair's metrics.
-                    // For exact plans, the times of the first exact and of the final path, written the same way
-                    // (the plan reader only checks that metrics are finite; a negative time is not taken).
-                    for (const auto &[pair, figures] : plan->metrics)
-                    {
-                        if (const auto it = figures.find("fitness_evaluations"); it != figures.end())
-                            out.fitnessEvaluations = static_cast<std::uint64_t>(it->second);
-                        if (out.status != RunStatus::Exact)
-                            continue;
-                        if (const auto it = figures.find("first_exact_time"); it != figures.end() && it->second >= 0.0)
-                            out.firstExactTime = it->second;
-                        if (const auto it = figures.find("final_time"); it != figures.end() && it->second >= 0.0)
-                            out.finalTime = it->second;
-                    }
-                    try
-                    {
-                        const std::vector<Violation> violations = validator.validate(*plan);
-                        out.validated = violations.empty();
-                        if (!violations.empty())
-                            out.message += (out.message.empty() ? "" : "; ") + std::string("invalid plan: ") +
-                                           violations.front().what;
-                    }
-                    catch (const std::exception &e)
-                    {
-                        out.validated = false;
-                        out.message += (out.message.empty() ? "" : "; ") + std::string("cannot validate: ") + e.what();
-                    }
-                }
-            }
-            records[child.index].emplace(spec, std::move(out));
+            records[child.index].emplace(spec, RunClassifier(validatorOf(spec.scenario)).classify(spec, exit));
             progress.finished(records[child.index]->succeeded());
         };
 

@@ -2,6 +2,6 @@
 twinmcs_add_component(bench
   SOURCES RunRecord.cpp PlannerConfig.cpp BenchStatistics.cpp TextFormat.cpp BenchmarkLogWriter.cpp RunTable.cpp
     BenchReport.cpp BarChart.cpp BenchFigures.cpp BenchProgress.cpp ChildProcess.cpp SignalInterruption.cpp
-    BenchRunner.cpp BenchOutputFolder.cpp
+    RunClassifier.cpp BenchRunner.cpp BenchOutputFolder.cpp BenchMatrix.cpp BenchSession.cpp
   PUBLIC_DEPS twinmcs_planners twinmcs_render twinmcs_validity twinmcs_metrics twinmcs_io twinmcs_model ompl::ompl
   PRIVATE_DEPS PkgConfig::Cairo)

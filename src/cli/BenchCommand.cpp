@@ -1,20 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Commands.h"
 
-#include <twinmcs/bench/BenchFigures.h>
-#include <twinmcs/bench/BenchOutputFolder.h>
-#include <twinmcs/bench/BenchReport.h>
-#include <twinmcs/bench/BenchRunner.h>
-#include <twinmcs/bench/BenchmarkLogWriter.h>
-#include <twinmcs/bench/PlannerConfig.h>
-#include <twinmcs/bench/RunTable.h>
+#include <twinmcs/bench/BenchSession.h>
 #include <twinmcs/bench/SignalInterruption.h>
-#include <twinmcs/io/AtomicFile.h>
-#include <twinmcs/io/ScenarioError.h>
 #include <twinmcs/io/ScenarioLoader.h>
 #include <twinmcs/planners/PlannerRegistry.h>
-#include <twinmcs/model/Version.h>
-#include <twinmcs/planners/ScenarioSetup.h>
 
 #include <ompl/util/Console.h>
 #include <ompl/util/Exception.h>
@@ -26,6 +16,7 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <unistd.h>
 
@@ -220,38 +211,6 @@ namespace twinmcs
             return quoted + "'";
         }
 
-        std::string setupText(const BenchArguments &a, const std::vector<Scenario> &scenarios,
-                              const std::string &command, const std::vector<std::size_t> &which)
-        {
-            std::ostringstream out;
-            out << "twinmcs " << version() << " bench: every planner on every scenario with seeds 1.." << a.seeds
-                << ", each run a child process 'twinmcs plan' (planning_time is its 'time').\n";
-            out << "Command: " << command << "\n";
-            out << "Scenarios:\n";
-            for (const std::size_t k : which)
-            {
-                const Scenario &s = scenarios[k];
-                out << "  " << s.name() << " (" << a.scenarioFiles[k] << "): " << s.obstacles().size()
-                    << " obstacles, " << s.pairs().size() << " pair(s), "
-                    << (s.hasMovingObstacles() ? "dynamic" : "static") << "\n";
-            }
-            out << "Time limit " << a.timeLimit << " s per run; a run still going after "
-                << (a.killAfter > 0.0 ? a.killAfter : 2.0 * a.timeLimit + 30.0)
-                << " s is killed and counted as a timeout. Memory limit: "
-                << (a.memoryLimitMb > 0.0 ? numberText(a.memoryLimitMb) + " MB address space (RLIMIT_AS)" : "none")
-                << ".\n";
-            if (a.iterations > 0)
-                out << "Iteration budget: " << a.iterations << " per run (--iterations).\n";
-            out << "Run properties: time = planning_time (s), wall time = the child process (s), memory = its peak "
-                   "resident memory (MB); status: error = ABORT, crash = CRASH; solution length = sum over the pairs "
-                   "of path_length (px); correct solution = accepted by the independent PlanValidator; time to "
-                   "first exact and final time = the plan's first_exact_time and final_time (s, exact plans); "
-                   "pair k ... = the plan's metrics of the k-th pair of the scenario (performance = Eq. 16: 3 steps "
-                   "+ 2 turns + path); fitness evaluations = the plan's fitness_evaluations, for the planners that "
-                   "count them.\n";
-            return out.str();
-        }
-
         std::string joinedNames(const std::vector<std::string> &names)
         {
             std::string text;
@@ -264,14 +223,14 @@ namespace twinmcs
     int runBenchCommand(const std::vector<std::string> &args)
     {
         BenchArguments a;
-        std::vector<Scenario> scenarios;
-        std::vector<PlannerConfig> configs;
+        std::optional<BenchSession> session;
         try
         {
             bool help = false;
             a = parse(args, help);
             if (help)
                 return kExitOk;
+            std::vector<Scenario> scenarios;
             for (const std::string &file : a.scenarioFiles)
             {
                 scenarios.push_back(loadScenario(file));
@@ -282,18 +241,17 @@ namespace twinmcs
             }
             // Reading some planners' parameters makes OMPL warn (BIT*'s deprecated ones); not the place for that.
             ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
-            for (const Scenario &scenario : scenarios)
-            {
-                const ScenarioSetup setup(scenario);
-                for (const std::string &planner : a.planners)
-                {
-                    const auto params = a.params.find(planner);
-                    configs.push_back(makePlannerConfig(setup, PlannerRegistry::builtIn().find(planner),
-                                                        params == a.params.end() ? Params{} : params->second));
-                }
-            }
+            BenchMatrixSettings settings;
+            settings.planners = a.planners;
+            settings.params = a.params;
+            settings.seeds = a.seeds;
+            settings.timeLimit = a.timeLimit;
+            settings.iterations = a.iterations;
+            settings.memoryLimitMb = a.memoryLimitMb;
+            settings.killAfter = a.killAfter;
+            session.emplace(BenchMatrix(a.scenarioFiles, std::move(scenarios), std::move(settings)), a.out);
             // Last, so that a bad command line is reported first: an earlier bench's files would mix into this one's.
-            if (!a.force && !BenchOutputFolder(a.out).empty())
+            if (!a.force && !session->folder().empty())
                 throw po::error("--out '" + a.out +
                                 "' is not empty; use --force to remove the files of an earlier bench from it first "
                                 "(nothing else is removed)");
@@ -316,7 +274,7 @@ namespace twinmcs
         {
             try
             {
-                const BenchOutputFolder folder(a.out);
+                const BenchOutputFolder &folder = session->folder();
                 const std::size_t removed = folder.removeOwned();
                 const std::size_t kept = folder.foreignEntries().size();
                 std::cerr << "twinmcs bench: --force: removed " << removed << " file(s) of an earlier bench from '"
@@ -333,106 +291,27 @@ namespace twinmcs
         std::string command = "twinmcs bench";
         for (const std::string &arg : args)
             command += " " + shellWord(arg);
-
-        std::vector<RunSpec> specs;
-        for (std::size_t k = 0; k < scenarios.size(); ++k)
-            for (const std::string &planner : a.planners)
-                for (unsigned long seed = 1; seed <= a.seeds; ++seed)
-                {
-                    RunSpec spec;
-                    spec.scenario = scenarios[k].name();
-                    spec.scenarioFile = a.scenarioFiles[k];
-                    spec.obstacleCount = scenarios[k].obstacles().size();
-                    spec.dynamic = scenarios[k].hasMovingObstacles();
-                    spec.planner = planner;
-                    spec.seed = seed;
-                    spec.timeLimit = a.timeLimit;
-                    const auto params = a.params.find(planner);
-                    if (params != a.params.end())
-                        spec.params = params->second;
-                    spec.iterations = a.iterations;
-                    specs.push_back(std::move(spec));
-                }
+        const std::vector<RunSpec> specs = session->matrix().specs();
 
         try
         {
             fs::create_directories(a.out);
-            BenchmarkLogHeader header = BenchmarkLogHeader::forThisMachine();
-            header.timeLimit = a.timeLimit;
-            header.memoryLimitMb = a.memoryLimitMb;
-            header.runCount = a.seeds;
+            BenchSessionContext context;
+            context.command = command;
+            context.jobs = a.jobs;
+            context.header = BenchmarkLogHeader::forThisMachine();
+            context.plannedRuns = specs.size();
 
             BenchRunnerOptions options;
-            options.directory = a.out;
             options.jobs = a.jobs;
-            options.killAfter = a.killAfter;
-            options.memoryLimitMb = a.memoryLimitMb;
             options.progress = &std::cerr;
             options.progressIsTerminal = ::isatty(STDERR_FILENO) != 0;
             options.stopRequested = [&interruption] { return interruption.signal(); };
-            const BenchRunner runner(scenarios, options);
-            const std::vector<RunRecord> records = runner.run(specs);
+            const std::vector<RunRecord> records = session->run(specs, options);
             // Interrupted: stopped before every run finished (a signal after the last one changes only the exit).
             const int interruptedBy = records.size() < specs.size() ? interruption.signal() : 0;
-            header.interruptedBy = interruptedBy;
-
-            // Figures and tables first, the report (which links the figures) last; each file is atomic.
-            const BenchFigures figures(records);
-            figures.write(a.out);
-            std::size_t pairs = 0;
-            for (const Scenario &s : scenarios)
-                pairs = std::max(pairs, s.pairs().size());
-            writeFileAtomically((fs::path(a.out) / "runs.csv").string(), RunTable(records, pairs).csv(),
-                                "twinmcs bench");
-
-            std::vector<std::size_t> all(scenarios.size());
-            for (std::size_t k = 0; k < all.size(); ++k)
-                all[k] = k;
-            // OMPL's log format has no experiment without runs: a bench stopped before any run ended writes none.
-            if (!records.empty())
-            {
-                header.setup = setupText(a, scenarios, command, all);
-                const BenchmarkLogWriter combined(header, configs);
-                writeFileAtomically((fs::path(a.out) / "benchmark.log").string(),
-                                    combined.experiment("twinmcs-bench", records,
-                                                        {{"scenarios INTEGER", std::to_string(scenarios.size())}}),
-                                    "twinmcs bench");
-            }
-            // One experiment per scenario, one file each (ompl_benchmark_statistics reads one experiment per file).
-            const fs::path experiments = fs::path(a.out) / "experiments";
-            fs::create_directories(experiments);
-            for (std::size_t k = 0; k < scenarios.size(); ++k)
-            {
-                const Scenario &s = scenarios[k];
-                std::vector<RunRecord> runs;
-                for (const RunRecord &record : records)
-                    if (record.spec().scenario == s.name())
-                        runs.push_back(record);
-                if (runs.empty())
-                    continue;
-                header.setup = setupText(a, scenarios, command, {k});
-                const BenchmarkLogWriter writer(header, configs);
-                writeFileAtomically((experiments / (s.name() + ".log")).string(),
-                                    writer.experiment(s.name(), runs,
-                                                      {{"obstacles INTEGER", std::to_string(s.obstacles().size())},
-                                                       {"pairs INTEGER", std::to_string(s.pairs().size())},
-                                                       {"dynamic BOOLEAN", s.hasMovingObstacles() ? "1" : "0"}}),
-                                    "twinmcs bench");
-            }
-
-            BenchReportContext context;
-            context.command = command;
-            context.host = header.host;
-            context.startTime = header.startTime;
-            context.jobs = a.jobs;
-            context.version = header.twinmcsVersion;
-            context.omplVersion = header.omplVersion;
-            context.interruptedBy = interruptedBy;
-            context.plannedRuns = specs.size();
-            for (const BenchFigure &figure : figures.figures())
-                context.figures.emplace_back(figure.file, figure.caption);
-            writeFileAtomically((fs::path(a.out) / "report.md").string(),
-                                BenchReport(records, context).markdown(), "twinmcs bench");
+            context.header.interruptedBy = interruptedBy;
+            const std::size_t figures = session->write(records, context);
 
             const auto successes =
                 std::count_if(records.begin(), records.end(), [](const RunRecord &r) { return r.succeeded(); });
@@ -444,7 +323,7 @@ namespace twinmcs
             else
                 std::cerr << "twinmcs bench: " << successes << " of " << records.size() << " runs succeeded ("
                           << joinedNames(a.planners) << "); wrote " << a.out
-                          << "/{benchmark.log,runs.csv,report.md}, " << figures.figures().size()
+                          << "/{benchmark.log,runs.csv,report.md}, " << figures
                           << " figure(s), experiments/, logs/ and plans/\n";
         }
         catch (const std::exception &e)

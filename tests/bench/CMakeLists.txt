@@ -9,3 +9,5 @@ twinmcs_add_test(test_bench_output_folder SOURCES test_bench_output_folder.cpp L
 twinmcs_add_test(test_bench_signal_interruption SOURCES test_signal_interruption.cpp LIBS twinmcs_bench)
 # Signals a real bench ($TWINMCS_CLI) while its runs are going.
 twinmcs_add_test(test_bench_interruption SOURCES test_bench_interruption.cpp LIBS twinmcs_bench)
+# The run outcome rules, without child processes.
+twinmcs_add_test(test_bench_run_classifier SOURCES test_run_classifier.cpp LIBS twinmcs_bench)
