@@ -114,6 +114,9 @@ namespace twinmcs
         std::vector<std::string> files = {"benchmark.log", "runs.csv", "report.md"};
         for (const std::string &figure : BenchFigures::fileNames())
             files.push_back(figure);
+        // What makes the folder resumable and mergeable (BenchSession), after the files of the first format.
+        files.push_back("bench.json");
+        files.push_back("journal.csv");
         return files;
     }
 

@@ -186,6 +186,8 @@ namespace twinmcs
             }
             records[child.index].emplace(spec, RunClassifier(validatorOf(spec.scenario)).classify(spec, exit));
             progress.finished(records[child.index]->succeeded());
+            if (options_.finished)
+                options_.finished(*records[child.index]);
         };
 
         // The temporary file of a plan that a killed child was writing (writeFileAtomically's

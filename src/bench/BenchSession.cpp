@@ -4,10 +4,16 @@
 #include <twinmcs/bench/BenchFigures.h>
 #include <twinmcs/bench/BenchReport.h>
 #include <twinmcs/bench/RunTable.h>
+#include <twinmcs/bench/RunTableReader.h>
 #include <twinmcs/io/AtomicFile.h>
 
+#include <ompl/util/Exception.h>
+
 #include <filesystem>
+#include <fstream>
 #include <map>
+#include <memory>
+#include <sstream>
 
 namespace twinmcs
 {
@@ -16,6 +22,21 @@ namespace twinmcs
     namespace
     {
         const char *const kWriter = "twinmcs bench";
+
+        std::string slurp(const fs::path &path)
+        {
+            std::ifstream in(path, std::ios::binary);
+            std::stringstream text;
+            text << in.rdbuf();
+            return text.str();
+        }
+
+        // The rows of `records` without the header row.
+        std::string rowsOf(const std::vector<RunRecord> &records, std::size_t pairs)
+        {
+            const std::string csv = RunTable(records, pairs).csv();
+            return csv.substr(csv.find('\n') + 1);
+        }
     }  // namespace
 
     BenchSession::BenchSession(BenchMatrix matrix, std::string directory)
@@ -23,8 +44,53 @@ namespace twinmcs
     {
     }
 
+    std::vector<RunRecord> BenchSession::finishedRuns(const BenchManifest &manifest) const
+    {
+        const fs::path dir = folder_.path();
+        if (!fs::exists(dir / manifestFile()))
+        {
+            if (!folder_.ownedEntries().empty())
+                throw ompl::Exception("--out '" + folder_.path() + "' holds files of a bench but no " +
+                                      manifestFile() + " to resume from");
+            return {};
+        }
+        const BenchManifest there = BenchManifest::read((dir / manifestFile()).string());
+        const std::string where = (dir / manifestFile()).string();
+        if (const std::string d = manifest.binaryDifference(there); !d.empty())
+            throw ompl::Exception("cannot resume the bench in '" + folder_.path() + "': it was made by another binary (" +
+                                  d + ", " + where + ")");
+        if (const std::string d = manifest.matrixDifference(there); !d.empty())
+            throw ompl::Exception("cannot resume the bench in '" + folder_.path() + "': its run matrix differs (" + d +
+                                  ", " + where + ")");
+        if (manifest.shard.text() != there.shard.text())
+            throw ompl::Exception("cannot resume the bench in '" + folder_.path() + "': it holds shard " +
+                                  there.shard.text() + ", not " + manifest.shard.text());
+        const fs::path journal = dir / journalFile();
+        if (!fs::exists(journal))
+            return {};
+        return RunTableReader(manifest.shard.select(matrix_.specs())).read(slurp(journal), journal.string(), true);
+    }
+
+    void BenchSession::begin(const BenchManifest &manifest, const std::vector<RunRecord> &finished) const
+    {
+        const fs::path dir = folder_.path();
+        fs::create_directories(dir);
+        writeFileAtomically((dir / manifestFile()).string(), manifest.json(), kWriter);
+        writeFileAtomically((dir / journalFile()).string(), RunTable(finished, matrix_.mostPairs()).csv(), kWriter);
+    }
+
     std::vector<RunRecord> BenchSession::run(const std::vector<RunSpec> &specs, BenchRunnerOptions options) const
     {
+        const fs::path journalPath = fs::path(folder_.path()) / journalFile();
+        const auto journal = std::make_shared<std::ofstream>();
+        const std::size_t pairs = matrix_.mostPairs();
+        options.finished = [journal, journalPath, pairs](const RunRecord &record) {
+            if (!journal->is_open())
+                journal->open(journalPath, std::ios::app | std::ios::binary);
+            *journal << rowsOf({record}, pairs) << std::flush;
+            if (!*journal)
+                throw ompl::Exception("BenchSession", "cannot append to " + journalPath.string());
+        };
         options.directory = folder_.path();
         options.killAfter = matrix_.settings().killAfter;
         options.memoryLimitMb = matrix_.settings().memoryLimitMb;

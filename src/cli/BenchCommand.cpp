@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Commands.h"
 
+#include <twinmcs/bench/BenchManifest.h>
 #include <twinmcs/bench/BenchSession.h>
+#include <twinmcs/bench/BenchShard.h>
 #include <twinmcs/bench/SignalInterruption.h>
 #include <twinmcs/io/ScenarioLoader.h>
 #include <twinmcs/planners/PlannerRegistry.h>
@@ -16,6 +18,7 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <set>
 #include <optional>
 #include <sstream>
 #include <unistd.h>
@@ -43,16 +46,20 @@ namespace twinmcs
             double memoryLimitMb{4096.0};
             double killAfter{0.0};
             bool force{false};
+            BenchShard shard;
+            unsigned long seedOffset{0};
+            bool resume{false};
         };
 
         // The most seeds and parallel jobs a bench takes.
         constexpr long long kMostSeeds = 1'000'000;
         constexpr long long kMostJobs = 1024;
+        constexpr long long kMostSeedOffset = 1'000'000'000'000;
 
         const char *const kUsage =
             "Usage: twinmcs bench --scenarios FILE... --planners NAME,NAME... [--seeds N] [--time-limit S] [--jobs J]\n"
             "                     [--param [PLANNER:]KEY=VALUE]... [--iterations N] [--memory-limit MB]\n"
-            "                     [--kill-after S] [--force] --out DIR\n"
+            "                     [--kill-after S] [--shard K/N] [--seed-offset S] [--resume | --force] --out DIR\n"
             "\n"
             "Runs every planner on every scenario with seeds 1..N, each run a child process 'twinmcs plan', at most J\n"
             "at once, and writes in DIR: runs.csv, report.md, benchmark.log and experiments/<scenario>.log (OMPL's\n"
@@ -60,6 +67,11 @@ namespace twinmcs
             "DIR must be new or empty; --force first removes those files of an earlier bench from it, and nothing\n"
             "else. SIGINT or SIGTERM stops the running runs (SIGTERM, then SIGKILL after 3 s) and writes the files\n"
             "for the runs that finished, marked incomplete.\n"
+            "--shard K/N runs only part K of N of the run matrix (the parts are disjoint, the same for the same\n"
+            "matrix, and balanced by expected cost); 'twinmcs bench-merge' joins the parts' folders into the whole\n"
+            "bench's. --seed-offset S runs seeds S+1..S+N. --resume makes the runs of DIR that an earlier bench of the\n"
+            "same matrix, shard and binary did not finish (DIR/journal.csv lists the finished ones), and refuses\n"
+            "a DIR of another matrix or binary.\n"
             "\n"
             "Exit status: 0 when every run was made (failed runs are data), 2 for bad input (nothing is written),\n"
             "1 if the bench cannot write its files, 130 after SIGINT, 143 after SIGTERM.\n";
@@ -143,7 +155,8 @@ namespace twinmcs
         {
             BenchArguments a;
             std::vector<std::string> planners, params;
-            long long seeds = 10, jobs = 1, iterations = 0;
+            long long seeds = 10, jobs = 1, iterations = 0, seedOffset = 0;
+            std::string shard = "1/1";
             po::options_description options("Options");
             options.add_options()("help,h", "show this help")(
                 "scenarios", po::value(&a.scenarioFiles)->multitoken()->required(), "scenario files")(
@@ -162,7 +175,12 @@ namespace twinmcs
                 "memory-limit", po::value(&a.memoryLimitMb)->default_value(4096.0),
                 "address-space limit of each run, MB (0: none)")(
                 "kill-after", po::value(&a.killAfter)->default_value(0.0),
-                "kill a run still going after S s (0: 2 x time limit + 30 s)");
+                "kill a run still going after S s (0: 2 x time limit + 30 s)")(
+                "shard", po::value(&shard)->default_value("1/1"),
+                "run part K of N of the run matrix (disjoint, deterministic, balanced by expected cost)")(
+                "seed-offset", po::value(&seedOffset)->default_value(0), "seeds S+1..S+N instead of 1..N")(
+                "resume", po::bool_switch(&a.resume),
+                "make only the runs of --out that an earlier bench of the same matrix, shard and binary did not finish");
             po::variables_map vm;
             const po::positional_options_description noPositional;
             po::store(po::command_line_parser(args).options(options).positional(noPositional).run(), vm);
@@ -188,6 +206,20 @@ namespace twinmcs
             if (!std::isfinite(a.killAfter) || a.killAfter < 0.0 || (a.killAfter > 0.0 && a.killAfter < a.timeLimit))
                 throw po::error("--kill-after must be 0 or at least the time limit, got '" + numberText(a.killAfter) +
                                 "'");
+            if (seedOffset < 0 || seedOffset > kMostSeedOffset)
+                throw po::error("--seed-offset must be 0 to " + std::to_string(kMostSeedOffset) + ", got '" +
+                                std::to_string(seedOffset) + "'");
+            try
+            {
+                a.shard = BenchShard::parse(shard);
+            }
+            catch (const std::exception &)
+            {
+                throw po::error("--shard must be K/N with 1 <= K <= N (e.g. 2/4), got '" + shard + "'");
+            }
+            if (a.resume && a.force)
+                throw po::error("--resume keeps the runs of --out and --force removes them: give one of them");
+            a.seedOffset = static_cast<unsigned long>(seedOffset);
             if (a.out.empty())
                 throw po::error("--out needs a directory");
             if (fs::exists(a.out) && !fs::is_directory(a.out))
@@ -198,17 +230,6 @@ namespace twinmcs
             a.planners = splitPlanners(planners);
             a.params = splitParams(params, a.planners);
             return a;
-        }
-
-        std::string shellWord(const std::string &word)
-        {
-            if (!word.empty() && word.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz"
-                                                        "0123456789_-+=.,/:@%") == std::string::npos)
-                return word;
-            std::string quoted = "'";
-            for (const char c : word)
-                quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
-            return quoted + "'";
         }
 
         std::string joinedNames(const std::vector<std::string> &names)
@@ -224,6 +245,8 @@ namespace twinmcs
     {
         BenchArguments a;
         std::optional<BenchSession> session;
+        BenchManifest manifest;
+        std::vector<RunRecord> finished;
         try
         {
             bool help = false;
@@ -245,13 +268,19 @@ namespace twinmcs
             settings.planners = a.planners;
             settings.params = a.params;
             settings.seeds = a.seeds;
+            settings.seedOffset = a.seedOffset;
             settings.timeLimit = a.timeLimit;
             settings.iterations = a.iterations;
             settings.memoryLimitMb = a.memoryLimitMb;
             settings.killAfter = a.killAfter;
             session.emplace(BenchMatrix(a.scenarioFiles, std::move(scenarios), std::move(settings)), a.out);
+            manifest = BenchManifest::describe(session->matrix(), a.shard);
+            manifest.args = args;
+            manifest.jobs = a.jobs;
             // Last, so that a bad command line is reported first: an earlier bench's files would mix into this one's.
-            if (!a.force && !session->folder().empty())
+            if (a.resume)
+                finished = session->finishedRuns(manifest);
+            else if (!a.force && !session->folder().empty())
                 throw po::error("--out '" + a.out +
                                 "' is not empty; use --force to remove the files of an earlier bench from it first "
                                 "(nothing else is removed)");
@@ -288,14 +317,22 @@ namespace twinmcs
             }
         }
 
-        std::string command = "twinmcs bench";
-        for (const std::string &arg : args)
-            command += " " + shellWord(arg);
-        const std::vector<RunSpec> specs = session->matrix().specs();
+        const std::string command = BenchManifest::commandOf(args);
+        const std::vector<RunSpec> specs = a.shard.select(session->matrix().specs());
+        std::set<std::string> done;
+        for (const RunRecord &record : finished)
+            done.insert(record.id());
+        std::vector<RunSpec> todo;
+        for (const RunSpec &spec : specs)
+            if (!done.count(runId(spec)))
+                todo.push_back(spec);
+        if (a.resume)
+            std::cerr << "twinmcs bench: --resume: " << finished.size() << " of the " << specs.size() << " runs in '"
+                      << a.out << "' are finished; making the other " << todo.size() << "\n";
 
         try
         {
-            fs::create_directories(a.out);
+            session->begin(manifest, finished);
             BenchSessionContext context;
             context.command = command;
             context.jobs = a.jobs;
@@ -307,7 +344,17 @@ namespace twinmcs
             options.progress = &std::cerr;
             options.progressIsTerminal = ::isatty(STDERR_FILENO) != 0;
             options.stopRequested = [&interruption] { return interruption.signal(); };
-            const std::vector<RunRecord> records = session->run(specs, options);
+            const std::vector<RunRecord> made = session->run(todo, options);
+            // The finished runs and the new ones, in matrix order.
+            std::map<std::string, const RunRecord *> byId;
+            for (const RunRecord &record : finished)
+                byId[record.id()] = &record;
+            for (const RunRecord &record : made)
+                byId[record.id()] = &record;
+            std::vector<RunRecord> records;
+            for (const RunSpec &spec : specs)
+                if (const auto it = byId.find(runId(spec)); it != byId.end())
+                    records.push_back(*it->second);
             // Interrupted: stopped before every run finished (a signal after the last one changes only the exit).
             const int interruptedBy = records.size() < specs.size() ? interruption.signal() : 0;
             context.header.interruptedBy = interruptedBy;

@@ -26,4 +26,6 @@ namespace twinmcs
     int runRenderCommand(const std::vector<std::string> &args);
     /** `twinmcs bench --scenarios FILE... --planners NAME,NAME... [options] --out DIR`. */
     int runBenchCommand(const std::vector<std::string> &args);
+    /** `twinmcs bench-merge DIR... --out DIR [--force]`. */
+    int runBenchMergeCommand(const std::vector<std::string> &args);
 }  // namespace twinmcs

@@ -24,8 +24,9 @@ namespace
         "  render SCENARIO [--plan PLAN.json] --out FILE.png|FILE.svg|- [--format png|svg] [--scale S] [--time T]\n"
         "         [--animate [--fps F] [--speed X]] [--frames N]\n"
         "  bench --scenarios FILE... --planners NAME,NAME... [--seeds N] [--time-limit S] [--jobs J]\n"
-        "        [--param [PLANNER:]KEY=VALUE ...] [--iterations N] [--memory-limit MB] [--kill-after S] [--force]\n"
-        "        --out DIR\n"
+        "        [--param [PLANNER:]KEY=VALUE ...] [--iterations N] [--memory-limit MB] [--kill-after S]\n"
+        "        [--shard K/N] [--seed-offset S] [--resume | --force] --out DIR\n"
+        "  bench-merge DIR... --out DIR [--force]\n"
         "SCENARIO and PLAN.json may be - (standard input, once per command); plan --out - and render --out -\n"
         "write to standard output.\n"
         "Run 'twinmcs <command> --help' for the options of a command.\n";
@@ -80,6 +81,8 @@ int main(int argc, char **argv)
         return twinmcs::runRenderCommand(args);
     if (command == "bench")
         return twinmcs::runBenchCommand(args);
+    if (command == "bench-merge")
+        return twinmcs::runBenchMergeCommand(args);
     if (command == "help")
     {
         std::cout << kUsage;

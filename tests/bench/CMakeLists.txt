@@ -11,3 +11,5 @@ twinmcs_add_test(test_bench_signal_interruption SOURCES test_signal_interruption
 twinmcs_add_test(test_bench_interruption SOURCES test_bench_interruption.cpp LIBS twinmcs_bench)
 # The run outcome rules, without child processes.
 twinmcs_add_test(test_bench_run_classifier SOURCES test_run_classifier.cpp LIBS twinmcs_bench)
+twinmcs_add_test(test_bench_shard SOURCES test_bench_shard.cpp LIBS twinmcs_bench)
+twinmcs_add_test(test_bench_run_table_reader SOURCES test_run_table_reader.cpp LIBS twinmcs_bench)

@@ -109,7 +109,10 @@ BOOST_AUTO_TEST_CASE(a_name_of_the_bench_of_the_wrong_kind_is_refused_before_any
 BOOST_AUTO_TEST_CASE(the_owned_names_are_the_benchs)
 {
     const std::vector<std::string> files = BenchOutputFolder::ownedFiles();
-    BOOST_TEST(files.size() == 13u);
+    // 13 of the first format, then bench.json and journal.csv (FORMATS.md section 4).
+    BOOST_TEST(files.size() == 15u);
+    BOOST_TEST(files[13] == "bench.json");
+    BOOST_TEST(files[14] == "journal.csv");
     BOOST_TEST(files[0] == "benchmark.log");
     BOOST_TEST(files[3] == "fig01-path-static.png");
     BOOST_TEST(files[12] == "fig10-performance-dynamic.png");

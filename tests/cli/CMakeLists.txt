@@ -21,3 +21,5 @@ twinmcs_add_test(test_cli_paper_reading_reproduces SOURCES test_paper_reading_re
 # there in test_planners_static_plans_unchanged).
 set_tests_properties(test_cli_paper_reading_reproduces PROPERTIES TIMEOUT 900 COST 50 LABELS golden)
 twinmcs_add_test(test_cli_conventions SOURCES test_cli_conventions.cpp LIBS twinmcs Boost::filesystem)
+# Sharded, resumed and merged benches (docs/cluster.md).
+twinmcs_add_test(test_cli_bench_sweeps SOURCES test_bench_sweeps.cpp LIBS twinmcs Boost::filesystem)

@@ -212,9 +212,10 @@ BOOST_AUTO_TEST_CASE(a_non_empty_out_is_refused_unless_forced_and_force_removes_
                               "(nothing else is removed)\n");
     BOOST_TEST(treeOf(out) == before, boost::test_tools::per_element());
 
-    // Forced: the earlier bench's files go (no stale seed 2), the others stay.
+    // Forced: the earlier bench's files go (no stale seed 2), the others stay. 15: the 13 of section 3 for two
+    // runs, bench.json and journal.csv.
     BOOST_TEST_REQUIRE(cli.run(bench + " --seeds 1 --force", message) == 0, CliRunner::slurp(message));
-    BOOST_TEST(CliRunner::slurp(message).find("--force: removed 13 file(s) of an earlier bench") != std::string::npos,
+    BOOST_TEST(CliRunner::slurp(message).find("--force: removed 15 file(s) of an earlier bench") != std::string::npos,
                CliRunner::slurp(message));
     BOOST_TEST(CliRunner::slurp(message).find("2 other entries left alone (nothing is removed that the bench does "
                                               "not write)") != std::string::npos,

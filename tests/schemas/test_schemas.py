@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: BSD-3-Clause
-"""The JSON Schemas in schemas/ against the files they describe (docs/formats.md sections 1 and 2).
+"""The JSON Schemas in schemas/ against the files they describe (docs/formats.md sections 1, 2 and 4).
 
 Scenarios: every shipped one validates; every file in tests/data/bad/ is refused, either by the YAML reader
 below or by the schema at the key it is about, except those listed in PASS_THE_SCHEMA, whose fault no schema
@@ -110,6 +110,7 @@ def validator(name):
 
 SCENARIO = validator("scenario.schema.json")
 PLAN = validator("plan.schema.json")
+BENCH = validator("bench.schema.json")
 
 
 def where(error):
@@ -395,3 +396,27 @@ def test_cli_bench_plans_validate(tmp_path):
     assert len(plans) == 2, plans
     for path in plans:
         assert problems(PLAN, load_json(path)) == [], path.name
+    assert problems(BENCH, load_json(tmp_path / "bench" / "bench.json")) == []
+
+
+def test_cli_bench_shards_and_merge_manifests_validate(tmp_path):
+    common = [cli(), "bench", "--scenarios", "scenarios/open.yaml", "--planners", "rrtconnect", "--seeds", "2",
+              "--seed-offset", "4", "--param", "rrtconnect:range=50", "--time-limit", "5"]
+    shards = []
+    for k in (1, 2):
+        shards.append(str(tmp_path / f"shard-{k}"))
+        run = subprocess.run(common + ["--shard", f"{k}/2", "--out", shards[-1]], cwd=ROOT, capture_output=True,
+                             text=True, timeout=300)
+        assert run.returncode == 0, run.stderr
+    run = subprocess.run([cli(), "bench-merge", *shards, "--out", str(tmp_path / "merged")], cwd=ROOT,
+                         capture_output=True, text=True, timeout=300)
+    assert run.returncode == 0, run.stderr
+    for folder in shards + [str(tmp_path / "merged")]:
+        manifest = load_json(pathlib.Path(folder) / "bench.json")
+        assert problems(BENCH, manifest) == [], folder
+    merged = load_json(tmp_path / "merged" / "bench.json")
+    assert merged["merged_from"] == shards
+    assert merged["runs"] == ["open__rrtconnect__seed5", "open__rrtconnect__seed6"]
+    # A broken manifest is refused by the schema.
+    broken = dict(merged, shard={"index": 0, "count": 2})
+    assert problems(BENCH, broken) != []

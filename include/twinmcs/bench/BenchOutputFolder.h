@@ -12,7 +12,7 @@ namespace twinmcs
      * nothing else.
      *
      * - In DIR: benchmark.log, runs.csv, report.md and the figures `figNN-METRIC-static.png` or `-dynamic.png`
-     *   (BenchFigures::fileNames());
+     *   (BenchFigures::fileNames()), bench.json and journal.csv (BenchSession);
      * - in DIR/experiments: `SCENARIO.log` (a scenario name, [A-Za-z0-9_.-]+);
      * - in DIR/logs: `RUN.log`, and in DIR/plans: `RUN.json`, RUN a run id (RunRecord::id(),
      *   "SCENARIO__PLANNER__seedN");

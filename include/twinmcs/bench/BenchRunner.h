@@ -56,6 +56,11 @@ namespace twinmcs
          * (SIGKILL), s (finite, >= 0).
          */
         double stopGrace{3.0};
+        /**
+         * Called with each run's record as soon as the run is recorded, in the order the runs finish (e.g. to
+         * journal it); empty (default): nothing is called. What it throws ends run() as a failure does.
+         */
+        std::function<void(const RunRecord &)> finished;
     };
 
     /**

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 
+#include <twinmcs/bench/BenchManifest.h>
 #include <twinmcs/bench/BenchMatrix.h>
 #include <twinmcs/bench/BenchOutputFolder.h>
 #include <twinmcs/bench/BenchRunner.h>
@@ -34,7 +35,9 @@ namespace twinmcs
      * (BenchRunner, with the matrix's memory limit and kill deadline, logs and plans under the folder) and
      * writes the bench's files for a set of records: the figures, runs.csv, benchmark.log (all scenarios, one
      * experiment), experiments/SCENARIO.log (one experiment per scenario with runs) and, last, report.md, each
-     * atomically.
+     * atomically. It also keeps the folder resumable: bench.json (BenchManifest) says which part of which
+     * matrix the folder holds, and journal.csv (runs.csv's columns) gets each run's row as soon as the run
+     * ends, so that the finished runs of a bench that was killed outright are known.
      */
     class BenchSession
     {
@@ -48,8 +51,26 @@ namespace twinmcs
         const BenchOutputFolder &folder() const { return folder_; }
 
         /**
+         * The finished runs of the folder, for `--resume`: none if it holds no bench.json (and nothing else the
+         * bench writes); else the runs of its journal.csv (a last row cut short is left out), checked against
+         * `manifest`. Reads only.
+         * @throws ompl::Exception saying what differs if the folder holds other bench files but no bench.json,
+         *         or its bench.json is of another binary (BenchManifest::binaryDifference()), another matrix
+         *         (matrixDifference()) or another shard; InputError if bench.json or journal.csv is malformed.
+         */
+        std::vector<RunRecord> finishedRuns(const BenchManifest &manifest) const;
+
+        /**
+         * Starts the folder's bench: writes bench.json and a journal.csv of `finished` (runs already made),
+         * each atomically, creating the folder if needed.
+         * @throws std::exception if a file cannot be written.
+         */
+        void begin(const BenchManifest &manifest, const std::vector<RunRecord> &finished) const;
+
+        /**
          * Runs `specs` (runs of the matrix) as BenchRunner::run() does, with `options`' jobs, progress and stop
-         * request; its directory, memory limit and kill deadline are the session's.
+         * request; its directory, memory limit and kill deadline are the session's. Each finished run's row is
+         * appended to journal.csv (and flushed) when it is recorded.
          * @throws ompl::Exception as BenchRunner.
          */
         std::vector<RunRecord> run(const std::vector<RunSpec> &specs, BenchRunnerOptions options) const;
@@ -61,6 +82,11 @@ namespace twinmcs
          * @throws ompl::Exception or std::exception if a file cannot be written.
          */
         std::size_t write(const std::vector<RunRecord> &records, const BenchSessionContext &context) const;
+
+        /** The manifest's file name in the folder. */
+        static const char *manifestFile() { return "bench.json"; }
+        /** The journal's file name in the folder. */
+        static const char *journalFile() { return "journal.csv"; }
 
     private:
         BenchMatrix matrix_;
