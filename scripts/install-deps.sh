@@ -16,6 +16,7 @@ packages=(
   python3-pytest python3-matplotlib                # its tests (tests/python) and example (examples/plan_and_plot.py)
   python3-jsonschema python3-yaml                  # tests/schemas/ (test_schemas)
   doxygen                           # the API reference (the docs target)
+  slurm-wlm munge                   # a single-node Slurm for test_scripts_slurm_sweep (docs/cluster.md)
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -99,7 +99,7 @@ BOOST_AUTO_TEST_CASE(every_command_has_a_full_help_and_the_tool_lists_every_opti
     BOOST_TEST_REQUIRE(top.status == 0);
     BOOST_TEST(top.err.empty());
     const std::set<std::string> listed = optionsIn(top.out);
-    for (const std::string command : {"plan", "validate", "planners", "render", "bench"})
+    for (const std::string command : {"plan", "validate", "planners", "render", "bench", "bench-merge"})
     {
         BOOST_TEST_CONTEXT(command)
         {

@@ -54,7 +54,7 @@ chmod 700 "$tmp/munge"
 dd if=/dev/urandom of="$tmp/munge/munge.key" bs=1024 count=1 status=none
 chmod 600 "$tmp/munge/munge.key"
 munged -F -f --socket="$tmp/munge/socket" --key-file="$tmp/munge/munge.key" --log-file="$tmp/log/munged.log" \
-  --pid-file="$tmp/munge/munged.pid" --seed-file="$tmp/munge/seed" &
+  --pid-file="$tmp/munge/munged.pid" --seed-file="$tmp/munge/seed" > "$tmp/log/munged.out" 2>&1 &
 pids+=($!)
 
 cat > "$tmp/slurm.conf" <<CONF
@@ -90,9 +90,9 @@ for _ in $(seq 1 50); do
   [ -S "$tmp/munge/socket" ] && break
   sleep 0.1
 done
-slurmctld -D -i -f "$SLURM_CONF" &
+slurmctld -D -i -f "$SLURM_CONF" > "$tmp/log/slurmctld.out" 2>&1 &
 pids+=($!)
-slurmd -D -f "$SLURM_CONF" &
+slurmd -D -f "$SLURM_CONF" > "$tmp/log/slurmd.out" 2>&1 &
 pids+=($!)
 for _ in $(seq 1 100); do
   sinfo -h -o %T 2>/dev/null | grep -q idle && break
