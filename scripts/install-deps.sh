@@ -17,6 +17,7 @@ packages=(
   python3-jsonschema python3-yaml                  # tests/schemas/ (test_schemas)
   doxygen                           # the API reference (the docs target)
   chromium                          # headless browser for the HTML viewer test (tests/render, test_cli_viewer)
+  slurm-wlm munge                   # a single-node Slurm for test_scripts_slurm_sweep (docs/cluster.md)
 )
 missing=()
 for p in "${packages[@]}"; do

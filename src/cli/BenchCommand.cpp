@@ -1,20 +1,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Commands.h"
 
-#include <twinmcs/bench/BenchFigures.h>
-#include <twinmcs/bench/BenchOutputFolder.h>
-#include <twinmcs/bench/BenchReport.h>
-#include <twinmcs/bench/BenchRunner.h>
-#include <twinmcs/bench/BenchmarkLogWriter.h>
-#include <twinmcs/bench/PlannerConfig.h>
-#include <twinmcs/bench/RunTable.h>
+#include <twinmcs/bench/BenchManifest.h>
+#include <twinmcs/bench/BenchSession.h>
+#include <twinmcs/bench/BenchShard.h>
 #include <twinmcs/bench/SignalInterruption.h>
-#include <twinmcs/files/AtomicFile.h>
-#include <twinmcs/io/ScenarioError.h>
 #include <twinmcs/io/ScenarioLoader.h>
+#include <twinmcs/model/NumberText.h>
 #include <twinmcs/planners/PlannerRegistry.h>
-#include <twinmcs/model/Version.h>
-#include <twinmcs/planners/ScenarioSetup.h>
 
 #include <ompl/util/Console.h>
 #include <ompl/util/Exception.h>
@@ -26,6 +19,8 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <set>
+#include <optional>
 #include <sstream>
 #include <unistd.h>
 
@@ -52,16 +47,20 @@ namespace twinmcs
             double memoryLimitMb{4096.0};
             double killAfter{0.0};
             bool force{false};
+            BenchShard shard;
+            unsigned long seedOffset{0};
+            bool resume{false};
         };
 
         // The most seeds and parallel jobs a bench takes.
         constexpr long long kMostSeeds = 1'000'000;
         constexpr long long kMostJobs = 1024;
+        constexpr long long kMostSeedOffset = 1'000'000'000'000;
 
         const char *const kUsage =
             "Usage: twinmcs bench --scenarios FILE... --planners NAME,NAME... [--seeds N] [--time-limit S] [--jobs J]\n"
             "                     [--param [PLANNER:]KEY=VALUE]... [--iterations N] [--memory-limit MB]\n"
-            "                     [--kill-after S] [--force] --out DIR\n"
+            "                     [--kill-after S] [--shard K/N] [--seed-offset S] [--resume | --force] --out DIR\n"
             "\n"
             "Runs every planner on every scenario with seeds 1..N, each run a child process 'twinmcs plan', at most J\n"
             "at once, and writes in DIR: runs.csv, report.md, benchmark.log and experiments/<scenario>.log (OMPL's\n"
@@ -69,16 +68,14 @@ namespace twinmcs
             "DIR must be new or empty; --force first removes those files of an earlier bench from it, and nothing\n"
             "else. SIGINT or SIGTERM stops the running runs (SIGTERM, then SIGKILL after 3 s) and writes the files\n"
             "for the runs that finished, marked incomplete.\n"
+            "--shard K/N runs only part K of N of the run matrix (the parts are disjoint, the same for the same\n"
+            "matrix, and balanced by expected cost); 'twinmcs bench-merge' joins the parts' folders into the whole\n"
+            "bench's. --seed-offset S runs seeds S+1..S+N. --resume makes the runs of DIR that an earlier bench of the\n"
+            "same matrix, shard and binary did not finish (DIR/journal.csv lists the finished ones), and refuses\n"
+            "a DIR of another matrix or binary.\n"
             "\n"
             "Exit status: 0 when every run was made (failed runs are data), 2 for bad input (nothing is written),\n"
             "1 if the bench cannot write its files, 130 after SIGINT, 143 after SIGTERM.\n";
-
-        std::string numberText(double value)
-        {
-            std::ostringstream out;
-            out << value;
-            return out.str();
-        }
 
         // --planners: each value a comma-separated list (several values join as one list, so that an unquoted
         // "a, b" reads as "a,b"); names trimmed, in either case, resolved to their registered spelling.
@@ -152,7 +149,8 @@ namespace twinmcs
         {
             BenchArguments a;
             std::vector<std::string> planners, params;
-            long long seeds = 10, jobs = 1, iterations = 0;
+            long long seeds = 10, jobs = 1, iterations = 0, seedOffset = 0;
+            std::string shard = "1/1";
             po::options_description options("Options");
             options.add_options()("help,h", "show this help")(
                 "scenarios", po::value(&a.scenarioFiles)->multitoken()->required(), "scenario files")(
@@ -171,7 +169,12 @@ namespace twinmcs
                 "memory-limit", po::value(&a.memoryLimitMb)->default_value(4096.0),
                 "address-space limit of each run, MB (0: none)")(
                 "kill-after", po::value(&a.killAfter)->default_value(0.0),
-                "kill a run still going after S s (0: 2 x time limit + 30 s)");
+                "kill a run still going after S s (0: 2 x time limit + 30 s)")(
+                "shard", po::value(&shard)->default_value("1/1"),
+                "run part K of N of the run matrix (disjoint, deterministic, balanced by expected cost)")(
+                "seed-offset", po::value(&seedOffset)->default_value(0), "seeds S+1..S+N instead of 1..N")(
+                "resume", po::bool_switch(&a.resume),
+                "make only the runs of --out that an earlier bench of the same matrix, shard and binary did not finish");
             po::variables_map vm;
             const po::positional_options_description noPositional;
             po::store(po::command_line_parser(args).options(options).positional(noPositional).run(), vm);
@@ -191,12 +194,26 @@ namespace twinmcs
             if (iterations < 0)
                 throw po::error("--iterations must be >= 0, got '" + std::to_string(iterations) + "'");
             if (!std::isfinite(a.timeLimit) || a.timeLimit <= 0.0)
-                throw po::error("--time-limit must be positive, got '" + numberText(a.timeLimit) + "'");
+                throw po::error("--time-limit must be positive, got '" + formatNumber(a.timeLimit) + "'");
             if (!std::isfinite(a.memoryLimitMb) || a.memoryLimitMb < 0.0)
-                throw po::error("--memory-limit must be >= 0, got '" + numberText(a.memoryLimitMb) + "'");
+                throw po::error("--memory-limit must be >= 0, got '" + formatNumber(a.memoryLimitMb) + "'");
             if (!std::isfinite(a.killAfter) || a.killAfter < 0.0 || (a.killAfter > 0.0 && a.killAfter < a.timeLimit))
-                throw po::error("--kill-after must be 0 or at least the time limit, got '" + numberText(a.killAfter) +
+                throw po::error("--kill-after must be 0 or at least the time limit, got '" + formatNumber(a.killAfter) +
                                 "'");
+            if (seedOffset < 0 || seedOffset > kMostSeedOffset)
+                throw po::error("--seed-offset must be 0 to " + std::to_string(kMostSeedOffset) + ", got '" +
+                                std::to_string(seedOffset) + "'");
+            try
+            {
+                a.shard = BenchShard::parse(shard);
+            }
+            catch (const std::exception &)
+            {
+                throw po::error("--shard must be K/N with 1 <= K <= N (e.g. 2/4), got '" + shard + "'");
+            }
+            if (a.resume && a.force)
+                throw po::error("--resume keeps the runs of --out and --force removes them: give one of them");
+            a.seedOffset = static_cast<unsigned long>(seedOffset);
             if (a.out.empty())
                 throw po::error("--out needs a directory");
             if (fs::exists(a.out) && !fs::is_directory(a.out))
@@ -207,49 +224,6 @@ namespace twinmcs
             a.planners = splitPlanners(planners);
             a.params = splitParams(params, a.planners);
             return a;
-        }
-
-        std::string shellWord(const std::string &word)
-        {
-            if (!word.empty() && word.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz"
-                                                        "0123456789_-+=.,/:@%") == std::string::npos)
-                return word;
-            std::string quoted = "'";
-            for (const char c : word)
-                quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
-            return quoted + "'";
-        }
-
-        std::string setupText(const BenchArguments &a, const std::vector<Scenario> &scenarios,
-                              const std::string &command, const std::vector<std::size_t> &which)
-        {
-            std::ostringstream out;
-            out << "twinmcs " << version() << " bench: every planner on every scenario with seeds 1.." << a.seeds
-                << ", each run a child process 'twinmcs plan' (planning_time is its 'time').\n";
-            out << "Command: " << command << "\n";
-            out << "Scenarios:\n";
-            for (const std::size_t k : which)
-            {
-                const Scenario &s = scenarios[k];
-                out << "  " << s.name() << " (" << a.scenarioFiles[k] << "): " << s.obstacles().size()
-                    << " obstacles, " << s.pairs().size() << " pair(s), "
-                    << (s.hasMovingObstacles() ? "dynamic" : "static") << "\n";
-            }
-            out << "Time limit " << a.timeLimit << " s per run; a run still going after "
-                << (a.killAfter > 0.0 ? a.killAfter : 2.0 * a.timeLimit + 30.0)
-                << " s is killed and counted as a timeout. Memory limit: "
-                << (a.memoryLimitMb > 0.0 ? numberText(a.memoryLimitMb) + " MB address space (RLIMIT_AS)" : "none")
-                << ".\n";
-            if (a.iterations > 0)
-                out << "Iteration budget: " << a.iterations << " per run (--iterations).\n";
-            out << "Run properties: time = planning_time (s), wall time = the child process (s), memory = its peak "
-                   "resident memory (MB); status: error = ABORT, crash = CRASH; solution length = sum over the pairs "
-                   "of path_length (px); correct solution = accepted by the independent PlanValidator; time to "
-                   "first exact and final time = the plan's first_exact_time and final_time (s, exact plans); "
-                   "pair k ... = the plan's metrics of the k-th pair of the scenario (performance = Eq. 16: 3 steps "
-                   "+ 2 turns + path); fitness evaluations = the plan's fitness_evaluations, for the planners that "
-                   "count them.\n";
-            return out.str();
         }
 
         std::string joinedNames(const std::vector<std::string> &names)
@@ -264,14 +238,16 @@ namespace twinmcs
     int runBenchCommand(const std::vector<std::string> &args)
     {
         BenchArguments a;
-        std::vector<Scenario> scenarios;
-        std::vector<PlannerConfig> configs;
+        std::optional<BenchSession> session;
+        BenchManifest manifest;
+        std::vector<RunRecord> finished;
         try
         {
             bool help = false;
             a = parse(args, help);
             if (help)
                 return kExitOk;
+            std::vector<Scenario> scenarios;
             for (const std::string &file : a.scenarioFiles)
             {
                 scenarios.push_back(loadScenario(file));
@@ -282,18 +258,23 @@ namespace twinmcs
             }
             // Reading some planners' parameters makes OMPL warn (BIT*'s deprecated ones); not the place for that.
             ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
-            for (const Scenario &scenario : scenarios)
-            {
-                const ScenarioSetup setup(scenario);
-                for (const std::string &planner : a.planners)
-                {
-                    const auto params = a.params.find(planner);
-                    configs.push_back(makePlannerConfig(setup, PlannerRegistry::builtIn().find(planner),
-                                                        params == a.params.end() ? Params{} : params->second));
-                }
-            }
+            BenchMatrixSettings settings;
+            settings.planners = a.planners;
+            settings.params = a.params;
+            settings.seeds = a.seeds;
+            settings.seedOffset = a.seedOffset;
+            settings.timeLimit = a.timeLimit;
+            settings.iterations = a.iterations;
+            settings.memoryLimitMb = a.memoryLimitMb;
+            settings.killAfter = a.killAfter;
+            session.emplace(BenchMatrix(a.scenarioFiles, std::move(scenarios), std::move(settings)), a.out);
+            manifest = BenchManifest::describe(session->matrix(), a.shard);
+            manifest.args = args;
+            manifest.jobs = a.jobs;
             // Last, so that a bad command line is reported first: an earlier bench's files would mix into this one's.
-            if (!a.force && !BenchOutputFolder(a.out).empty())
+            if (a.resume)
+                finished = session->finishedRuns(manifest);
+            else if (!a.force && !session->folder().empty())
                 throw po::error("--out '" + a.out +
                                 "' is not empty; use --force to remove the files of an earlier bench from it first "
                                 "(nothing else is removed)");
@@ -316,7 +297,7 @@ namespace twinmcs
         {
             try
             {
-                const BenchOutputFolder folder(a.out);
+                const BenchOutputFolder &folder = session->folder();
                 const std::size_t removed = folder.removeOwned();
                 const std::size_t kept = folder.foreignEntries().size();
                 std::cerr << "twinmcs bench: --force: removed " << removed << " file(s) of an earlier bench from '"
@@ -330,109 +311,48 @@ namespace twinmcs
             }
         }
 
-        std::string command = "twinmcs bench";
-        for (const std::string &arg : args)
-            command += " " + shellWord(arg);
-
-        std::vector<RunSpec> specs;
-        for (std::size_t k = 0; k < scenarios.size(); ++k)
-            for (const std::string &planner : a.planners)
-                for (unsigned long seed = 1; seed <= a.seeds; ++seed)
-                {
-                    RunSpec spec;
-                    spec.scenario = scenarios[k].name();
-                    spec.scenarioFile = a.scenarioFiles[k];
-                    spec.obstacleCount = scenarios[k].obstacles().size();
-                    spec.dynamic = scenarios[k].hasMovingObstacles();
-                    spec.planner = planner;
-                    spec.seed = seed;
-                    spec.timeLimit = a.timeLimit;
-                    const auto params = a.params.find(planner);
-                    if (params != a.params.end())
-                        spec.params = params->second;
-                    spec.iterations = a.iterations;
-                    specs.push_back(std::move(spec));
-                }
+        const std::string command = BenchManifest::commandOf(args);
+        const std::vector<RunSpec> specs = a.shard.select(session->matrix().specs());
+        std::set<std::string> done;
+        for (const RunRecord &record : finished)
+            done.insert(record.id());
+        std::vector<RunSpec> todo;
+        for (const RunSpec &spec : specs)
+            if (!done.count(runId(spec)))
+                todo.push_back(spec);
+        if (a.resume)
+            std::cerr << "twinmcs bench: --resume: " << finished.size() << " of the " << specs.size() << " runs in '"
+                      << a.out << "' are finished; making the other " << todo.size() << "\n";
 
         try
         {
-            fs::create_directories(a.out);
-            BenchmarkLogHeader header = BenchmarkLogHeader::forThisMachine();
-            header.timeLimit = a.timeLimit;
-            header.memoryLimitMb = a.memoryLimitMb;
-            header.runCount = a.seeds;
+            session->begin(manifest, finished);
+            BenchSessionContext context;
+            context.command = command;
+            context.jobs = a.jobs;
+            context.header = BenchmarkLogHeader::forThisMachine();
+            context.plannedRuns = specs.size();
 
             BenchRunnerOptions options;
-            options.directory = a.out;
             options.jobs = a.jobs;
-            options.killAfter = a.killAfter;
-            options.memoryLimitMb = a.memoryLimitMb;
             options.progress = &std::cerr;
             options.progressIsTerminal = ::isatty(STDERR_FILENO) != 0;
             options.stopRequested = [&interruption] { return interruption.signal(); };
-            const BenchRunner runner(scenarios, options);
-            const std::vector<RunRecord> records = runner.run(specs);
+            const std::vector<RunRecord> made = session->run(todo, options);
+            // The finished runs and the new ones, in matrix order.
+            std::map<std::string, const RunRecord *> byId;
+            for (const RunRecord &record : finished)
+                byId[record.id()] = &record;
+            for (const RunRecord &record : made)
+                byId[record.id()] = &record;
+            std::vector<RunRecord> records;
+            for (const RunSpec &spec : specs)
+                if (const auto it = byId.find(runId(spec)); it != byId.end())
+                    records.push_back(*it->second);
             // Interrupted: stopped before every run finished (a signal after the last one changes only the exit).
             const int interruptedBy = records.size() < specs.size() ? interruption.signal() : 0;
-            header.interruptedBy = interruptedBy;
-
-            // Figures and tables first, the report (which links the figures) last; each file is atomic.
-            const BenchFigures figures(records);
-            figures.write(a.out);
-            std::size_t pairs = 0;
-            for (const Scenario &s : scenarios)
-                pairs = std::max(pairs, s.pairs().size());
-            writeFileAtomically((fs::path(a.out) / "runs.csv").string(), RunTable(records, pairs).csv(),
-                                "twinmcs bench");
-
-            std::vector<std::size_t> all(scenarios.size());
-            for (std::size_t k = 0; k < all.size(); ++k)
-                all[k] = k;
-            // OMPL's log format has no experiment without runs: a bench stopped before any run ended writes none.
-            if (!records.empty())
-            {
-                header.setup = setupText(a, scenarios, command, all);
-                const BenchmarkLogWriter combined(header, configs);
-                writeFileAtomically((fs::path(a.out) / "benchmark.log").string(),
-                                    combined.experiment("twinmcs-bench", records,
-                                                        {{"scenarios INTEGER", std::to_string(scenarios.size())}}),
-                                    "twinmcs bench");
-            }
-            // One experiment per scenario, one file each (ompl_benchmark_statistics reads one experiment per file).
-            const fs::path experiments = fs::path(a.out) / "experiments";
-            fs::create_directories(experiments);
-            for (std::size_t k = 0; k < scenarios.size(); ++k)
-            {
-                const Scenario &s = scenarios[k];
-                std::vector<RunRecord> runs;
-                for (const RunRecord &record : records)
-                    if (record.spec().scenario == s.name())
-                        runs.push_back(record);
-                if (runs.empty())
-                    continue;
-                header.setup = setupText(a, scenarios, command, {k});
-                const BenchmarkLogWriter writer(header, configs);
-                writeFileAtomically((experiments / (s.name() + ".log")).string(),
-                                    writer.experiment(s.name(), runs,
-                                                      {{"obstacles INTEGER", std::to_string(s.obstacles().size())},
-                                                       {"pairs INTEGER", std::to_string(s.pairs().size())},
-                                                       {"dynamic BOOLEAN", s.hasMovingObstacles() ? "1" : "0"}}),
-                                    "twinmcs bench");
-            }
-
-            BenchReportContext context;
-            context.command = command;
-            context.host = header.host;
-            context.startTime = header.startTime;
-            context.jobs = a.jobs;
-            context.version = header.twinmcsVersion;
-            context.omplVersion = header.omplVersion;
-            context.interruptedBy = interruptedBy;
-            context.plannedRuns = specs.size();
-            for (const BenchFigure &figure : figures.figures())
-                context.figures.emplace_back(figure.file, figure.caption);
-            writeFileAtomically((fs::path(a.out) / "report.md").string(),
-                                BenchReport(records, context).markdown(), "twinmcs bench");
+            context.header.interruptedBy = interruptedBy;
+            const std::size_t figures = session->write(records, context);
 
             const auto successes =
                 std::count_if(records.begin(), records.end(), [](const RunRecord &r) { return r.succeeded(); });
@@ -444,7 +364,7 @@ namespace twinmcs
             else
                 std::cerr << "twinmcs bench: " << successes << " of " << records.size() << " runs succeeded ("
                           << joinedNames(a.planners) << "); wrote " << a.out
-                          << "/{benchmark.log,runs.csv,report.md}, " << figures.figures().size()
+                          << "/{benchmark.log,runs.csv,report.md}, " << figures
                           << " figure(s), experiments/, logs/ and plans/\n";
         }
         catch (const std::exception &e)

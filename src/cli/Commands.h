@@ -30,4 +30,6 @@ namespace twinmcs
     int runImportMapCommand(const std::vector<std::string> &args);
     /** `twinmcs generate KIND [--seed N] [options] --out SCENARIO.yaml`. */
     int runGenerateCommand(const std::vector<std::string> &args);
+    /** `twinmcs bench-merge DIR... --out DIR [--force]`. */
+    int runBenchMergeCommand(const std::vector<std::string> &args);
 }  // namespace twinmcs

@@ -24,8 +24,9 @@ namespace
         "  render SCENARIO [--plan PLAN.json] --out FILE.png|FILE.svg|FILE.html|- [--format png|svg|html] [--scale S]\n"
         "         [--time T] [--animate [--fps F] [--speed X]] [--frames N]\n"
         "  bench --scenarios FILE... --planners NAME,NAME... [--seeds N] [--time-limit S] [--jobs J]\n"
-        "        [--param [PLANNER:]KEY=VALUE ...] [--iterations N] [--memory-limit MB] [--kill-after S] [--force]\n"
-        "        --out DIR\n"
+        "        [--param [PLANNER:]KEY=VALUE ...] [--iterations N] [--memory-limit MB] [--kill-after S]\n"
+        "        [--shard K/N] [--seed-offset S] [--resume | --force] --out DIR\n"
+        "  bench-merge DIR... --out DIR [--force]\n"
         "  import-map MAP.yaml --pair SX,SY,SH,GX,GY,GH [--pair ...] --out SCENARIO.yaml [--unknown occupied|free]\n"
         "             [--robot-radius M] [--stick-length M] [--stick-width M] [--max-speed M/S] [--name NAME]\n"
         "  generate KIND [--seed N] [--obstacles N] [--pairs P] [--moving] [--query Q] [--columns C] [--rows R]\n"
@@ -88,6 +89,8 @@ int main(int argc, char **argv)
         return twinmcs::runImportMapCommand(args);
     if (command == "generate")
         return twinmcs::runGenerateCommand(args);
+    if (command == "bench-merge")
+        return twinmcs::runBenchMergeCommand(args);
     if (command == "help")
     {
         std::cout << kUsage;

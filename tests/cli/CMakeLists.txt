@@ -23,3 +23,5 @@ set_tests_properties(test_cli_paper_reading_reproduces PROPERTIES TIMEOUT 900 CO
 twinmcs_add_test(test_cli_conventions SOURCES test_cli_conventions.cpp LIBS twinmcs Boost::filesystem)
 twinmcs_add_test(test_cli_import_and_generate SOURCES test_import_and_generate.cpp LIBS twinmcs Boost::filesystem)
 twinmcs_add_test(test_cli_viewer SOURCES test_viewer.cpp LIBS twinmcs Boost::filesystem nlohmann_json::nlohmann_json)
+# Sharded, resumed and merged benches (docs/cluster.md).
+twinmcs_add_test(test_cli_bench_sweeps SOURCES test_bench_sweeps.cpp LIBS twinmcs Boost::filesystem)
