@@ -11,7 +11,18 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include "../TestScale.h"
+
+#include <twinmcs/model/PairTrajectory.h>
+
+#include <boost/geometry.hpp>
+#include <boost/geometry/geometries/point_xy.hpp>
+#include <boost/geometry/geometries/polygon.hpp>
+
+#include <algorithm>
 #include <cmath>
+#include <string>
+#include <vector>
 
 using namespace twinmcs;
 
@@ -30,9 +41,9 @@ namespace
         }
     };
 
-    Scenario world(std::vector<Obstacle> obstacles)
+    Scenario world(std::vector<Obstacle> obstacles, const std::string &name = "motion")
     {
-        return Scenario("motion", WorldBounds(0, 0, 200, 200), RobotSpec(5), StickSpec(20, 10), 2.0,
+        return Scenario(name, WorldBounds(0, 0, 200, 200), RobotSpec(5), StickSpec(20, 10), 2.0,
                         std::move(obstacles), {PairSpec("p", {Vec2(20, 20), Vec2(40, 20)}, {Vec2(160, 20), Vec2(180, 20)})});
     }
 
@@ -113,43 +124,228 @@ BOOST_AUTO_TEST_CASE(accepts_clear_motion_and_refuses_touching)
     si->freeState(b);
 }
 
-BOOST_AUTO_TEST_CASE(random_accepted_motions_are_clear_everywhere)
+namespace
 {
-    // Property: for random motions the validator accepts, the exact clearance sampled densely along the
-    // motion is always above zero.
-    std::vector<Obstacle> obstacles;
-    ompl::RNG rng;
-    for (int k = 0; k < 12; ++k)
-        obstacles.push_back(Obstacle::circle(Vec2(rng.uniformReal(30, 170), rng.uniformReal(30, 170)),
-                                             rng.uniformReal(3, 12)));
-    const ScenarioSetup setup(world(obstacles));
-    const auto &si = setup.spaceInformation();
-    const auto checker = std::dynamic_pointer_cast<const PairValidityChecker>(si->getStateValidityChecker());
-    ompl::base::State *a = si->allocState(), *b = si->allocState(), *m = si->allocState();
-    auto sampler = si->allocStateSampler();
-    int accepted = 0, refused = 0;
-    for (int trial = 0; trial < 400; ++trial)
+    namespace bg = boost::geometry;
+    using BgPoint = bg::model::d2::point_xy<double>;
+    using BgPolygon = bg::model::polygon<BgPoint>;
+
+    BgPoint bgPoint(const Vec2 &p)
     {
-        sampler->sampleUniform(a);
-        sampler->sampleUniformNear(b, a, 40.0);
-        si->enforceBounds(b);
-        if (!si->isValid(a) || !si->isValid(b))
-            continue;
-        if (!si->checkMotion(a, b))
+        return {p.x(), p.y()};
+    }
+
+    BgPolygon bgPolygon(const std::vector<Vec2> &points, const Vec2 &shift)
+    {
+        BgPolygon out;
+        for (const Vec2 &p : points)
+            bg::append(out.outer(), bgPoint(p + shift));
+        bg::correct(out);  // closes the ring and fixes its winding
+        return out;
+    }
+
+    /**
+     * The oracle the validator is checked against, independent of the collision code it is built on (no convex
+     * decomposition, no broadphase, no clearance code of ours): Boost.Geometry's distances between the pair's
+     * two discs and stick rectangle and every obstacle, as given (circle, rotated rectangle or non-convex
+     * polygon) and moved to where its motion has taken it at time t, and the pair's distance from the bounds.
+     * 0 or less means touching or overlapping.
+     */
+    class GeometryOracle
+    {
+    public:
+        GeometryOracle(const Scenario &scenario) : scenario_(scenario) {}
+
+        double clearance(const PairPose &pose, double t) const
         {
-            ++refused;
-            continue;
+            const double r = scenario_.robot().radius();
+            const double w = 0.5 * scenario_.stick().width();
+            const Vec2 along = 0.5 * pose.separation * pose.axis(), across = w * Vec2(-pose.axis().y(), pose.axis().x());
+            const std::vector<Vec2> stickCorners{pose.center - along - across, pose.center + along - across,
+                                                 pose.center + along + across, pose.center - along + across};
+            const BgPolygon stick = bgPolygon(stickCorners, Vec2::Zero());
+            const Vec2 discs[2] = {pose.robotI(), pose.robotJ()};
+            const WorldBounds &b = scenario_.bounds();
+            double lowest = 1e300;
+            for (const Vec2 &d : discs)
+                lowest = std::min({lowest, d.x() - r - b.xmin(), b.xmax() - d.x() - r, d.y() - r - b.ymin(),
+                                   b.ymax() - d.y() - r});
+            for (const Vec2 &c : stickCorners)
+                lowest = std::min({lowest, c.x() - b.xmin(), b.xmax() - c.x(), c.y() - b.ymin(), b.ymax() - c.y()});
+            // Beyond this distance from the stick centre nothing of the pair reaches.
+            const double reach = std::hypot(0.5 * pose.separation, w) + r;
+            for (const Obstacle &o : scenario_.obstacles())
+            {
+                const Vec2 shift = o.motion().displacementAt(t);
+                // An obstacle whose bounding circle is farther than the nearest thing so far cannot be nearer.
+                double extent = o.radius();
+                for (const Vec2 &p : o.outline())
+                    extent = std::max(extent, (p - o.center()).norm());
+                if ((o.center() + shift - pose.center).norm() - extent - reach > lowest)
+                    continue;
+                if (o.shape() == Obstacle::Shape::Circle)
+                {
+                    const BgPoint c = bgPoint(o.center() + shift);
+                    for (const Vec2 &d : discs)
+                        lowest = std::min(lowest, bg::distance(bgPoint(d), c) - r - o.radius());
+                    lowest = std::min(lowest, bg::distance(c, stick) - o.radius());
+                    continue;
+                }
+                const BgPolygon outline = bgPolygon(o.outline(), shift);
+                for (const Vec2 &d : discs)
+                    lowest = std::min(lowest, bg::distance(bgPoint(d), outline) - r);
+                lowest = std::min(lowest, bg::intersects(stick, outline) ? 0.0 : bg::distance(stick, outline));
+            }
+            return lowest;
         }
-        ++accepted;
-        for (int k = 0; k <= 2000; ++k)
+
+    private:
+        const Scenario &scenario_;
+    };
+
+    Vec2 randomPoint(ompl::RNG &rng)
+    {
+        return {rng.uniformReal(30, 170), rng.uniformReal(30, 170)};
+    }
+
+    /** A random obstacle: a circle, a rotated rectangle, an L or a star (non-convex), moving if `moving`. */
+    Obstacle randomObstacle(ompl::RNG &rng, int kind, bool moving)
+    {
+        ObstacleMotion motion;
+        if (moving)
+            motion = rng.uniformBool()
+                         ? ObstacleMotion::linear(Vec2(rng.uniformReal(-8, 8), rng.uniformReal(-8, 8)))
+                         : ObstacleMotion::waypoints({Vec2::Zero(), Vec2(rng.uniformReal(-40, 40), rng.uniformReal(-40, 40))},
+                                                     rng.uniformReal(2, 10), ObstacleMotion::Cycle::PingPong);
+        const Vec2 at = randomPoint(rng);
+        const double angle = rng.uniformReal(-M_PI, M_PI);
+        const auto turned = [&](const Vec2 &p) -> Vec2 {
+            return at + Vec2(std::cos(angle) * p.x() - std::sin(angle) * p.y(), std::sin(angle) * p.x() + std::cos(angle) * p.y());
+        };
+        switch (kind % 4)
         {
-            si->getStateSpace()->interpolate(a, b, k / 2000.0, m);
-            BOOST_TEST_REQUIRE(checker->clearance(m) > 0.0);
+            case 0:
+                return Obstacle::circle(at, rng.uniformReal(3, 12), motion);
+            case 1:
+                return Obstacle::rectangle(at, Vec2(rng.uniformReal(1, 25), rng.uniformReal(1, 25)), angle, motion);
+            case 2:
+            {
+                const double s = rng.uniformReal(4, 9);
+                std::vector<Vec2> l;
+                for (const Vec2 &p : {Vec2(0, 0), Vec2(3, 0), Vec2(3, 1), Vec2(1, 1), Vec2(1, 3), Vec2(0, 3)})
+                    l.push_back(turned(s * p));
+                return Obstacle::polygon(l, motion);
+            }
+            default:
+            {
+                std::vector<Vec2> star;
+                for (int k = 0; k < 10; ++k)
+                {
+                    const double a = 2.0 * M_PI * k / 10, radius = k % 2 == 0 ? rng.uniformReal(8, 16) : rng.uniformReal(2, 5);
+                    star.push_back(turned(radius * Vec2(std::cos(a), std::sin(a))));
+                }
+                return Obstacle::polygon(star, motion);
+            }
         }
     }
-    BOOST_TEST(accepted > 20);
-    BOOST_TEST(refused > 5);
-    si->freeState(a);
-    si->freeState(b);
-    si->freeState(m);
+
+    /**
+     * Random motions per world: 600, scaled by TWINMCS_TEST_SCALE (tests/TestScale.h), at least 300. About half
+     * have valid ends; of 600 (seeds 7 and 8) 270 and 241 were accepted, 31 and 36 refused, every refused one
+     * colliding by the oracle.
+     */
+    const int kTrials = static_cast<int>(twinmcs_test::scaledTrials(600, 300));
+
+    struct Tally
+    {
+        int accepted{0};
+        int refused{0};
+        int refusedHit{0};  // refused, and the oracle finds a collision along the motion
+        double leastAccepted{1e300};
+    };
+
+    /**
+     * Random short motions between valid states of `scenario`, forward in time at up to three times the
+     * slowest allowed pace on a space-time space: every motion the validator accepts must be at least half
+     * the safety margin clear at each of 1000 evenly spaced instants, by the oracle.
+     */
+    Tally crossCheck(const Scenario &scenario, int trials)
+    {
+        const ScenarioSetup setup(scenario);
+        const GeometryOracle oracle(scenario);
+        const auto &si = setup.spaceInformation();
+        const PairStateView &view = setup.view();
+        ompl::base::ScopedState<> a(si), b(si), m(si);
+        auto sampler = si->allocStateSampler();
+        ompl::RNG rng;
+        Tally tally;
+        PairStateView::Poses poses, from, to;
+        for (int trial = 0; trial < trials; ++trial)
+        {
+            sampler->sampleUniform(a.get());
+            sampler->sampleUniformNear(b.get(), a.get(), 40.0);
+            si->enforceBounds(b.get());
+            if (view.timed())
+            {
+                view.read(a.get(), from);
+                view.read(b.get(), to);
+                const double needed = PairTrajectory::minimumDuration(from[0], to[0], scenario.robot().maxSpeed());
+                view.setTime(b.get(), view.time(a.get()) + 0.01 + needed * rng.uniformReal(1.0, 3.0));
+            }
+            if (!si->isValid(a.get()) || !si->isValid(b.get()))
+                continue;
+            const bool accepted = si->checkMotion(a.get(), b.get());
+            double lowest = 1e300;
+            for (int k = 0; k <= 1000; ++k)
+            {
+                si->getStateSpace()->interpolate(a.get(), b.get(), k / 1000.0, m.get());
+                view.read(m.get(), poses);
+                lowest = std::min(lowest, oracle.clearance(poses[0], view.time(m.get())));
+            }
+            if (accepted)
+            {
+                ++tally.accepted;
+                tally.leastAccepted = std::min(tally.leastAccepted, lowest);
+                BOOST_TEST(lowest >= 0.5 * PairValidityChecker::kDefaultSafetyMargin - 1e-9,
+                           "trial " << trial << ": accepted motion comes within " << lowest << " px");
+            }
+            else
+            {
+                ++tally.refused;
+                tally.refusedHit += lowest <= 0.0 ? 1 : 0;
+            }
+        }
+        BOOST_TEST_MESSAGE(scenario.name() << ": " << tally.accepted << " accepted, " << tally.refused << " refused ("
+                                           << tally.refusedHit << " colliding by the oracle), least oracle clearance "
+                                           << "of an accepted motion " << tally.leastAccepted << " px");
+        return tally;
+    }
+
+    Scenario randomWorld(const std::string &name, ompl::RNG &rng, bool moving)
+    {
+        std::vector<Obstacle> obstacles;
+        for (int k = 0; k < 12; ++k)
+            obstacles.push_back(randomObstacle(rng, k, moving && k % 2 == 0));
+        return world(obstacles, name);
+    }
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(random_accepted_motions_are_clear_by_an_independent_oracle)
+{
+    // Circles, rotated rectangles and non-convex polygons, static.
+    ompl::RNG rng(7);
+    const Tally tally = crossCheck(randomWorld("mixed", rng, false), kTrials);
+    BOOST_TEST(tally.accepted > kTrials / 6);
+    BOOST_TEST(tally.refusedHit > kTrials / 60);
+}
+
+BOOST_AUTO_TEST_CASE(random_accepted_motions_among_moving_obstacles_are_clear_by_an_independent_oracle)
+{
+    // The same shapes, half of them moving (linear, or back and forth along a segment): space-time motions.
+    ompl::RNG rng(8);
+    const Scenario scenario = randomWorld("moving", rng, true);
+    BOOST_TEST_REQUIRE(ScenarioSetup(scenario).timed());
+    const Tally tally = crossCheck(scenario, kTrials);
+    BOOST_TEST(tally.accepted > kTrials / 6);
+    BOOST_TEST(tally.refusedHit > kTrials / 60);
 }
