@@ -4,11 +4,14 @@
 #define BOOST_TEST_MODULE stepwise_planner
 #include <boost/test/unit_test.hpp>
 
+#include "CheckBudget.h"
+
 #include <twinmcs/collision/CollisionWorld.h>
 #include <twinmcs/io/ScenarioLoader.h>
 #include <twinmcs/planners/ScenarioSetup.h>
 #include <twinmcs/planners/StepFitness.h>
 #include <twinmcs/planners/StepwisePlanner.h>
+#include <twinmcs/validity/PlanValidator.h>
 
 #include <ompl/base/PlannerData.h>
 #include <ompl/geometric/PathGeometric.h>
@@ -153,15 +156,73 @@ BOOST_AUTO_TEST_CASE(paths_are_certified_and_planner_data_has_candidates)
 
 BOOST_AUTO_TEST_CASE(concave_trap_with_small_budget_stops_short_in_the_papers_reading)
 {
+    // Under a budget of 5000 checks (counted, not timed; 120 s only as a backstop) the paper's reading stops
+    // short of the goal, and stops when the budget says so.
+    constexpr unsigned long kChecks = 5000;
     const ScenarioSetup setup(loadScenario("scenarios/concave-trap.yaml"));
+    auto counter = std::make_shared<test_budget::CheckCounter>();
+    test_budget::installCounters(setup, counter);
     StepwisePlanner planner(setup.spaceInformation(), "Stepwise", std::make_shared<RandomSearch>());
     planner.setGoalTerm("straight");
     planner.setHabitat("goal");
     planner.setRecovery("none");
-    ompl::base::PlannerStatus status;
-    planWith(setup, planner, 0.5, status);
+    planner.setProblemDefinition(setup.makeProblemDefinition());
+    planner.setup();
+    counter->checks.store(0);
+    const ompl::base::PlannerStatus status = planner.solve(test_budget::checkBudget(counter, {kChecks, 1000000, 120.0}));
+    BOOST_TEST_MESSAGE(status.asString() << " after " << counter->checks.load() << " checks, condition fired "
+                                         << counter->fired.load());
     BOOST_TEST((status == ompl::base::PlannerStatus::TIMEOUT ||
                 status == ompl::base::PlannerStatus::APPROXIMATE_SOLUTION));
+    BOOST_TEST(!counter->backstopFired.load());
+    // The budget was honoured: at most one check after the condition fired (as in test_planners_termination),
+    // or the planner stopped before it on its own.
+    BOOST_TEST(counter->checks.load() <= kChecks + 2);
+    BOOST_TEST((!counter->fired.load() || counter->checks.load() - counter->firedAt.load() <= 2));
+}
+
+BOOST_AUTO_TEST_CASE(a_step_whose_motion_crosses_a_thin_wall_is_not_taken)
+{
+    // A wall 1 px thick ahead of the pair: one straight step of 40 px puts the pair clear beyond it (14.5 px
+    // clear, as at the start), in a valid state the motion to which crosses the wall. Ranked by the goal alone
+    // (the paper's straight goal term, no obstacle term), that step is the best candidate; the framework must
+    // check its motion and not take it. 30 steps at most.
+    const Scenario scenario("thin-wall", WorldBounds(0, 0, 300, 200), RobotSpec(5), StickSpec(20, 10), 2.0,
+                            {Obstacle::rectangle(Vec2(120, 100), Vec2(1, 160), 0.0)},
+                            {PairSpec("p", {Vec2(100, 90), Vec2(100, 110)}, {Vec2(240, 90), Vec2(240, 110)})});
+    const ScenarioSetup setup(scenario);
+    const auto &si = setup.spaceInformation();
+    ompl::base::ScopedState<> jump(si);
+    PairStateView::Poses poses;
+    poses[0] = {Vec2(140, 100), M_PI / 2, 20.0};
+    setup.view().write(poses, jump.get());
+    BOOST_TEST_REQUIRE(si->isValid(jump.get()));
+    BOOST_TEST_REQUIRE(!si->checkMotion(setup.startState().get(), jump.get()));
+
+    StepwisePlanner planner(si, "Stepwise", std::make_shared<RandomSearch>());
+    planner.setGoalTerm("straight");
+    planner.setHabitat("goal");
+    planner.setRecovery("none");
+    planner.setStepSize(40.0);
+    planner.setObstacleWeight(0.0);
+    planner.setMaxSteps(30);
+    auto pdef = setup.makeProblemDefinition();
+    planner.setProblemDefinition(pdef);
+    planner.setup();
+    planner.solve(120.0);  // ends after 30 steps or 10 waits in a row; the time is a backstop only
+    BOOST_TEST(planner.getStepCount() > 0u);
+    BOOST_TEST(planner.getEvaluationCount() > 0u);
+    if (pdef->getSolutionPath() == nullptr)
+        return;  // the pair never moved (every step a wait): nothing crossed the wall
+    const auto &path = *pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>();
+    for (std::size_t i = 1; i < path.getStateCount(); ++i)
+        BOOST_TEST(si->checkMotion(path.getState(i - 1), path.getState(i)), "segment " << i);
+    Plan plan;
+    plan.scenario = scenario.name();
+    plan.status = PlanStatus::Approximate;
+    plan.pairs = setup.toPlanPairs(path);
+    const std::vector<Violation> violations = PlanValidator(scenario).validate(plan);
+    BOOST_TEST(violations.empty(), (violations.empty() ? "" : violations.front().what));
 }
 
 BOOST_AUTO_TEST_CASE(framework_parameters_are_validated)

@@ -8,6 +8,8 @@
 #define BOOST_TEST_MODULE termination
 #include <boost/test/unit_test.hpp>
 
+#include "CheckBudget.h"
+
 #include <twinmcs/io/ScenarioLoader.h>
 #include <twinmcs/planners/PlannerRegistry.h>
 #include <twinmcs/planners/RejectionPathLengthObjective.h>
@@ -36,6 +38,8 @@ namespace twinmcs
 {
     namespace
     {
+        using namespace test_budget;
+
         /** Checks after which the termination condition fires. */
         constexpr unsigned long kBudget = 2000;
         /**
@@ -48,10 +52,21 @@ namespace twinmcs
         constexpr unsigned long kEvaluationBudget = 10000;
         /**
          * Most checks a planner may make beyond kBudget (whether or not it has asked the condition since the
-         * count passed it), and after its condition first fired: a planner that kept going would blow through
-         * it. The worst measured is 95 (BIT*, finishing a batch of edges), see docs/reliability.md.
+         * count passed it): the worst measured is 95 (BIT*, finishing a batch of edges between two of its
+         * polls), 14 for PRM*, at most 9 for the others (docs/reliability.md); about twice the worst.
          */
-        constexpr unsigned long kMaxOverrun = 1000;
+        constexpr unsigned long kMaxBeyondBudget = 200;
+        /**
+         * Most checks a single-threaded planner may make after its condition first returned true: the worst
+         * measured is 1 (the step-wise planners finish the motion check of the step they are in).
+         */
+        constexpr unsigned long kMaxAfterFired = 2;
+        /**
+         * As kMaxAfterFired, for a planner that checks from more than one thread (PRM, PRM*): the thread that
+         * did not see the condition fire may finish its iteration, one sample and its connection attempts to
+         * the k nearest roadmap vertices (k about 30 at these roadmap sizes). Measured: 0.
+         */
+        constexpr unsigned long kMaxAfterFiredMultithreaded = 40;
         /**
          * A wall-clock backstop (s), only so that a planner that stops checking validity fails this test
          * instead of hanging it; it is never what a passing run stops on.
@@ -67,137 +82,6 @@ namespace twinmcs
             }
         };
         const Seeded seeded;
-
-        /** The validity checks of one planning run, shared by the decorators and the termination condition. */
-        struct CheckCounter
-        {
-            /** Every state check, clearance query and motion check so far (any thread). */
-            std::atomic<unsigned long> checks{0};
-            /** Evaluations of the termination condition so far (any thread). */
-            std::atomic<unsigned long> evaluations{0};
-            /** The count of checks when the condition first returned true. */
-            std::atomic<unsigned long> firedAt{0};
-            std::atomic<bool> fired{false};
-            /** Set if the evaluation budget, not the check budget, made the condition fire first. */
-            std::atomic<bool> firedOnEvaluations{false};
-            /** Set if the wall-clock backstop stopped the planner. */
-            std::atomic<bool> backstopFired{false};
-
-            void count() { checks.fetch_add(1, std::memory_order_relaxed); }
-        };
-
-        /** A PairValidityChecker that counts its state checks and clearance queries. */
-        class CountingValidityChecker : public PairValidityChecker
-        {
-        public:
-            CountingValidityChecker(const ompl::base::SpaceInformationPtr &si,
-                                    std::shared_ptr<const CollisionWorld> world, std::shared_ptr<CheckCounter> counter)
-              : PairValidityChecker(si, std::move(world)), counter_(std::move(counter))
-            {
-            }
-
-            using PairValidityChecker::clearance;
-
-            bool isValid(const ompl::base::State *state) const override
-            {
-                counter_->count();
-                return PairValidityChecker::isValid(state);
-            }
-
-            double clearance(const ompl::base::State *state) const override
-            {
-                counter_->count();
-                return PairValidityChecker::clearance(state);
-            }
-
-        private:
-            std::shared_ptr<CheckCounter> counter_;
-        };
-
-        /**
-         * A motion validator decorator: counts every motion check and forwards it to a CertifiedMotionValidator,
-         * which computes its clearances from the world directly and so is not seen by the checker's count.
-         */
-        class CountingMotionValidator : public ompl::base::MotionValidator
-        {
-        public:
-            CountingMotionValidator(const ompl::base::SpaceInformationPtr &si,
-                                    std::shared_ptr<const ompl::base::MotionValidator> inner,
-                                    std::shared_ptr<CheckCounter> counter)
-              : ompl::base::MotionValidator(si), inner_(std::move(inner)), counter_(std::move(counter))
-            {
-            }
-
-            bool checkMotion(const ompl::base::State *s1, const ompl::base::State *s2) const override
-            {
-                counter_->count();
-                return tally(inner_->checkMotion(s1, s2));
-            }
-
-            bool checkMotion(const ompl::base::State *s1, const ompl::base::State *s2,
-                             std::pair<ompl::base::State *, double> &lastValid) const override
-            {
-                counter_->count();
-                return tally(inner_->checkMotion(s1, s2, lastValid));
-            }
-
-        private:
-            bool tally(bool valid) const
-            {
-                if (valid)
-                    ++valid_;
-                else
-                    ++invalid_;
-                return valid;
-            }
-
-            std::shared_ptr<const ompl::base::MotionValidator> inner_;
-            std::shared_ptr<CheckCounter> counter_;
-        };
-
-        /**
-         * Replaces the setup's checker by a counting one and its motion validator by a counting decorator of a
-         * CertifiedMotionValidator (built after the swap: it requires a PairValidityChecker, which the counting
-         * checker is).
-         */
-        void installCounters(const ScenarioSetup &setup, const std::shared_ptr<CheckCounter> &counter)
-        {
-            const ompl::base::SpaceInformationPtr &si = setup.spaceInformation();
-            si->setStateValidityChecker(std::make_shared<CountingValidityChecker>(si, setup.world(), counter));
-            si->setMotionValidator(
-                std::make_shared<CountingMotionValidator>(si, std::make_shared<CertifiedMotionValidator>(si), counter));
-            si->setup();
-        }
-
-        /**
-         * True once more than kBudget checks were made or the condition was evaluated more than
-         * kEvaluationBudget times (recording the check count the first time), or, as a backstop only, after
-         * kBackstopSeconds.
-         */
-        ompl::base::PlannerTerminationCondition checkBudget(const std::shared_ptr<CheckCounter> &counter)
-        {
-            const ompl::time::point started = ompl::time::now();
-            return ompl::base::PlannerTerminationCondition([counter, started] {
-                const unsigned long n = counter->checks.load();
-                const bool onEvaluations = counter->evaluations.fetch_add(1) + 1 > kEvaluationBudget;
-                if (n > kBudget || onEvaluations)
-                {
-                    bool expected = false;
-                    if (counter->fired.compare_exchange_strong(expected, true))
-                    {
-                        counter->firedAt.store(n);
-                        counter->firedOnEvaluations.store(n <= kBudget);
-                    }
-                    return true;
-                }
-                if (ompl::time::seconds(ompl::time::now() - started) > kBackstopSeconds)
-                {
-                    counter->backstopFired.store(true);
-                    return true;
-                }
-                return false;
-            });
-        }
 
         /** One planner's run: its status and checks. */
         struct RunOutcome
@@ -239,9 +123,11 @@ namespace twinmcs
             const ompl::base::SpaceInformationPtr &si = setup.spaceInformation();
 
             ompl::time::point started = ompl::time::now();
+            bool multithreaded = false;
             try
             {
                 ompl::base::PlannerPtr planner = info.make(si);
+                multithreaded = planner->getSpecs().multithreaded;
                 ompl::base::ProblemDefinitionPtr pdef = setup.makeProblemDefinition();
                 auto objective = std::make_shared<RejectionPathLengthObjective>(si);
                 if (!info.optimizing)
@@ -251,7 +137,8 @@ namespace twinmcs
                 planner->setup();
                 counter->checks.store(0);
                 started = ompl::time::now();
-                const ompl::base::PlannerStatus status = planner->solve(checkBudget(counter));
+                const ompl::base::PlannerStatus status =
+                    planner->solve(checkBudget(counter, {kBudget, kEvaluationBudget, kBackstopSeconds}));
                 outcome.status = status.asString();
                 outcome.exact = status == ompl::base::PlannerStatus::EXACT_SOLUTION;
                 BOOST_CHECK_MESSAGE(properStatus(status), info.name << " returned " << outcome.status);
@@ -272,9 +159,13 @@ namespace twinmcs
                                 info.name << " was stopped by the " << kBackstopSeconds
                                           << " s backstop, not by its check budget, after " << outcome.checks
                                           << " checks");
-            BOOST_CHECK_MESSAGE(outcome.overrun < kMaxOverrun && outcome.afterFired < kMaxOverrun,
-                                info.name << " made " << outcome.overrun << " checks beyond its budget and "
-                                          << outcome.afterFired << " after its condition fired");
+            BOOST_CHECK_MESSAGE(outcome.overrun <= kMaxBeyondBudget,
+                                info.name << " made " << outcome.overrun << " checks beyond its budget of "
+                                          << kBudget << " (at most " << kMaxBeyondBudget << " allowed)");
+            const unsigned long afterFiredLimit = multithreaded ? kMaxAfterFiredMultithreaded : kMaxAfterFired;
+            BOOST_CHECK_MESSAGE(outcome.afterFired <= afterFiredLimit,
+                                info.name << " made " << outcome.afterFired << " checks after its condition fired "
+                                          << "(at most " << afterFiredLimit << " allowed)");
             return outcome;
         }
 

@@ -6,6 +6,7 @@
 #include <boost/test/unit_test.hpp>
 
 #include "../cli/CliRunner.h"
+#include "CheckBudget.h"
 
 #include <twinmcs/io/PlanJson.h>
 #include <twinmcs/io/ScenarioLoader.h>
@@ -189,20 +190,35 @@ BOOST_AUTO_TEST_CASE(same_seed_same_path_in_separate_processes)
     }
 }
 
-BOOST_AUTO_TEST_CASE(concave_trap_with_a_small_time_limit_stops_short_in_the_papers_reading)
+BOOST_AUTO_TEST_CASE(concave_trap_with_a_small_budget_stops_short_in_the_papers_reading)
 {
-    const ScenarioSetup setup(loadScenario("scenarios/concave-trap.yaml"));
+    // The paper's reading cannot leave the trap: under a budget of 5000 checks (counted, not timed; 120 s
+    // only as a backstop) each planner stops short of the goal, and stops when the budget says so.
+    constexpr unsigned long kChecks = 5000;
     for (int which = 0; which < 2; ++which)
     {
+        const ScenarioSetup setup(loadScenario("scenarios/concave-trap.yaml"));
+        auto counter = std::make_shared<test_budget::CheckCounter>();
+        test_budget::installCounters(setup, counter);
         ob::PlannerPtr planner = which == 0 ? ob::PlannerPtr(std::make_shared<TwinMCS>(setup.spaceInformation()))
                                             : ob::PlannerPtr(std::make_shared<CuckooSearchPlanner>(setup.spaceInformation()));
         BOOST_TEST_REQUIRE(planner->params().setParam("goal_term", "straight"));
         BOOST_TEST_REQUIRE(planner->params().setParam("habitat", "goal"));
         BOOST_TEST_REQUIRE(planner->params().setParam("recovery", "none"));
         planner->setProblemDefinition(setup.makeProblemDefinition());
-        const ob::PlannerStatus status = planner->solve(0.3);
-        BOOST_TEST((status == ob::PlannerStatus::TIMEOUT || status == ob::PlannerStatus::APPROXIMATE_SOLUTION),
-                   planner->getName() << ": " << status.asString());
+        planner->setup();
+        counter->checks.store(0);
+        const ob::PlannerStatus status = planner->solve(test_budget::checkBudget(counter, {kChecks, 1000000, 120.0}));
+        BOOST_TEST_CONTEXT(planner->getName() << ": " << status.asString() << " after " << counter->checks.load()
+                                              << " checks, condition fired " << counter->fired.load())
+        {
+            BOOST_TEST((status == ob::PlannerStatus::TIMEOUT || status == ob::PlannerStatus::APPROXIMATE_SOLUTION));
+            BOOST_TEST(!counter->backstopFired.load());
+            // The budget was honoured: the planner stopped at the first step's end once the condition fired
+            // (one check after it at most, as in test_planners_termination), or before it on its own.
+            BOOST_TEST(counter->checks.load() <= kChecks + 2);
+            BOOST_TEST((!counter->fired.load() || counter->checks.load() - counter->firedAt.load() <= 2));
+        }
     }
 }
 
