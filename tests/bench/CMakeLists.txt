@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: BSD-3-Clause
-twinmcs_add_test(test_bench_run_table SOURCES test_run_table.cpp LIBS twinmcs_bench)
+twinmcs_add_test(test_bench_run_table SOURCES test_run_table.cpp LIBS twinmcs_bench twinmcs_io)
 twinmcs_add_test(test_bench_report SOURCES test_bench_report.cpp LIBS twinmcs_bench)
 twinmcs_add_test(test_bench_benchmark_log_writer SOURCES test_benchmark_log_writer.cpp LIBS twinmcs_bench)
 twinmcs_add_test(test_bench_figures SOURCES test_bench_figures.cpp LIBS twinmcs_bench PkgConfig::Cairo)

@@ -5,9 +5,12 @@
 #include "BenchTestSupport.h"
 
 #include <twinmcs/bench/RunTable.h>
+#include <twinmcs/io/PlanJson.h>
+#include <twinmcs/model/PairTrajectory.h>
 
 #include <ompl/util/Exception.h>
 
+#include <cmath>
 #include <limits>
 #include <sstream>
 #include <string>
@@ -119,7 +122,8 @@ BOOST_AUTO_TEST_CASE(rows_follow_the_records_with_empty_cells_where_there_is_no_
     BOOST_TEST(exact[columnOf(header, "pair1_path_length")] == "100.5");
     BOOST_TEST(exact[columnOf(header, "pair1_steps")] == "10");
     BOOST_TEST(exact[columnOf(header, "pair1_turns")] == "4");
-    BOOST_TEST(exact[columnOf(header, "pair1_performance")] == "138.5");  // 3 * 10 + 2 * 4 + 100.5
+    // The record's value as it is (the fixture's pairOf() made it); Eq. 16 itself is checked on real plans below.
+    BOOST_TEST(exact[columnOf(header, "pair1_performance")] == "138.5");
     BOOST_TEST(exact[columnOf(header, "pair2_deviation")] == "-1.25");
     BOOST_TEST(exact[columnOf(header, "fitness_evaluations")] == "");
     // An exact run whose plan did not report the times has empty time cells.
@@ -142,6 +146,82 @@ BOOST_AUTO_TEST_CASE(rows_follow_the_records_with_empty_cells_where_there_is_no_
     BOOST_TEST(timed[columnOf(header, "pair1_path_length")] == "90");
     // The record with one pair leaves the second pair's group empty.
     BOOST_TEST(timed[columnOf(header, "pair2_name")] == "");
+}
+
+namespace
+{
+    /**
+     * The paper's Eq. 16, per = 3 steps + 2 turns + 1 path, of one pair's waypoints, computed here from the
+     * definitions (docs/formats.md section 2, the paper's section 4) without the metrics code: steps are the
+     * waypoint segments, turns the changes of the stick centre's direction of travel by more than 5 degrees
+     * between consecutive segments along which it moves, and path the mean of the two robot centres' travelled
+     * distances, measured on 4000 points per segment of the plan's interpolation.
+     */
+    double equation16(const std::vector<Waypoint> &waypoints)
+    {
+        const PairTrajectory trajectory(waypoints);
+        const std::size_t steps = waypoints.size() - 1;
+        std::size_t turns = 0;
+        bool moving = false;
+        double lastDirection = 0.0;
+        double path = 0.0;
+        for (std::size_t k = 0; k + 1 < waypoints.size(); ++k)
+        {
+            const auto &a = waypoints[k], &b = waypoints[k + 1];
+            const double dx = 0.5 * (b[1] + b[3] - a[1] - a[3]), dy = 0.5 * (b[2] + b[4] - a[2] - a[4]);
+            if (std::hypot(dx, dy) >= 1e-9)
+            {
+                const double direction = std::atan2(dy, dx);
+                if (moving && std::abs(std::remainder(direction - lastDirection, 2.0 * M_PI)) > 5.0 * M_PI / 180.0)
+                    ++turns;
+                moving = true;
+                lastDirection = direction;
+            }
+            constexpr int kSamples = 4000;
+            PairPose previous = trajectory.poseAt(a[0]);
+            for (int s = 1; s <= kSamples; ++s)
+            {
+                const PairPose now = trajectory.poseAt(a[0] + (b[0] - a[0]) * s / kSamples);
+                path += 0.5 * ((now.robotI() - previous.robotI()).norm() + (now.robotJ() - previous.robotJ()).norm());
+                previous = now;
+            }
+        }
+        return 3.0 * static_cast<double>(steps) + 2.0 * static_cast<double>(turns) + path;
+    }
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(the_performance_column_is_eq_16_of_the_plans_waypoints)
+{
+    // Real plans (the committed golden ones): their pairs' figures go into the table as a bench run reads them
+    // from the plan file, and the table's performance cells must be Eq. 16 computed from the waypoints here.
+    int pairs = 0;
+    for (const std::string file : {"tests/data/golden/paper-static-10.twin-mcs.seed7.json",
+                                   "tests/data/golden/paper-static-10.rrtconnect.seed7.json"})
+    {
+        const Plan plan = readPlanFile(file);
+        std::vector<PairRunMetrics> figures;
+        for (const PlanPair &pair : plan.pairs)
+        {
+            const auto &m = plan.metrics.at(pair.name);
+            figures.push_back({pair.name, m.at("path_length"), static_cast<std::size_t>(m.at("steps")),
+                               static_cast<std::size_t>(m.at("turns")), m.at("deviation"), m.at("performance")});
+        }
+        const std::vector<std::string> text =
+            lines(RunTable({makeRecord({"paper-static-10", 10, false}, plan.planner, 7, RunStatus::Exact, figures)}).csv());
+        BOOST_TEST_REQUIRE(text.size() == 2u);
+        const std::vector<std::string> header = cells(text[0]), row = cells(text[1]);
+        for (std::size_t k = 0; k < plan.pairs.size(); ++k)
+        {
+            const std::string column = "pair" + std::to_string(k + 1) + "_performance";
+            const double expected = equation16(plan.pairs[k].waypoints);
+            BOOST_TEST_CONTEXT(file << " " << plan.pairs[k].name)
+            {
+                BOOST_TEST(std::stod(row[columnOf(header, column)]) == expected, boost::test_tools::tolerance(1e-6));
+            }
+            ++pairs;
+        }
+    }
+    BOOST_TEST(pairs == 4);
 }
 
 BOOST_AUTO_TEST_CASE(text_cells_with_commas_or_quotes_are_quoted)

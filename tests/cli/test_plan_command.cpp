@@ -8,6 +8,8 @@
 
 #include <boost/filesystem.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <regex>
 #include <string>
 #include <vector>
@@ -94,13 +96,64 @@ BOOST_AUTO_TEST_CASE(malformed_input_gives_exit_2_and_no_plan_file)
     BOOST_TEST(!boost::filesystem::exists(out));
 }
 
+namespace
+{
+    // The longest move of any pair's stick centre from one waypoint to the next in a plan file, px.
+    double longestStride(const std::string &file)
+    {
+        double longest = 0.0;
+        for (const PlanPair &pair : readPlanFile(file).pairs)
+            for (std::size_t k = 1; k < pair.waypoints.size(); ++k)
+            {
+                const auto &a = pair.waypoints[k - 1], &b = pair.waypoints[k];
+                longest = std::max(longest, 0.5 * std::hypot(b[1] + b[3] - a[1] - a[3], b[2] + b[4] - a[2] - a[4]));
+            }
+        return longest;
+    }
+}  // namespace
+
 BOOST_AUTO_TEST_CASE(declared_parameters_are_settable)
 {
+    // RRT-Connect's range bounds every motion of its trees in the state space's distance, which is at least the
+    // stick centre's travel: with range 15 and no simplification no centre moves more than 15 px from one
+    // waypoint to the next, while the default range (a fifth of the space's extent) takes longer strides.
     const CliRunner cli;
-    const std::string out = scratch("param.json");
-    BOOST_TEST(cli.run("plan scenarios/open.yaml --planner rrtconnect --param range=15 --out " + out) == 0);
-    const std::string log = scratch("param.log");
+    const std::string ranged = scratch("param-range.json"), plain = scratch("param-default.json");
+    boost::filesystem::remove(ranged);
+    boost::filesystem::remove(plain);
+    const std::string args = "plan scenarios/open.yaml --planner rrtconnect --no-simplify --seed 3 --out ";
+    BOOST_TEST_REQUIRE(cli.run(args + ranged + " --param range=15") == 0);
+    BOOST_TEST_REQUIRE(cli.run(args + plain) == 0);
+    BOOST_TEST(longestStride(ranged) <= 15.0 + 1e-9);
+    BOOST_TEST(longestStride(plain) > 15.0);
+    // A value the parameter refuses: exit 2, one message naming it, and no plan file.
+    const std::string out = scratch("param-refused.json"), log = scratch("param.log");
+    boost::filesystem::remove(out);
     BOOST_TEST(cli.run("plan scenarios/open.yaml --planner rrtconnect --param range=notanumber --out " + out, log) == 2);
+    BOOST_TEST(CliRunner::slurp(log) == "twinmcs plan: planner 'rrtconnect' refused range=notanumber: Failed converting "
+                                        "string to real number (suggested range 0.:1.:10000.)\n");
+    BOOST_TEST(!boost::filesystem::exists(out));
+}
+
+BOOST_AUTO_TEST_CASE(same_seed_gives_same_plan_among_moving_obstacles)
+{
+    // Space-time planning is deterministic too: the step-wise planner on a world with moving obstacles, twice
+    // with one seed (an evaluation budget ends the anytime stage; the time limit is a backstop), gives the same
+    // plan; another seed another one.
+    const CliRunner cli;
+    const std::string args = "plan scenarios/paper-dynamic-8.yaml --planner twin-mcs --time-limit 600 --iterations 200000 ";
+    std::string plans[3];
+    for (int run = 0; run < 3; ++run)
+    {
+        const std::string out = scratch("dynamic-" + std::to_string(run) + ".json");
+        boost::filesystem::remove(out);
+        const int code = cli.run(args + "--seed " + (run < 2 ? "5" : "6") + " --out " + out);
+        BOOST_TEST_REQUIRE((code == 0 || code == 3), "exit " << code);
+        plans[run] = withoutTiming(CliRunner::slurp(out));
+        BOOST_TEST_REQUIRE(!readPlanFile(out).pairs.empty());
+    }
+    BOOST_TEST(plans[0] == plans[1]);
+    BOOST_TEST(plans[0] != plans[2]);
 }
 
 BOOST_AUTO_TEST_CASE(planners_lists_names_and_parameters)
