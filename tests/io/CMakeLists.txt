@@ -6,3 +6,4 @@ twinmcs_add_test(test_io_fuzz_regressions SOURCES test_fuzz_regressions.cpp ${PR
   LIBS twinmcs_io twinmcs_validity)
 target_include_directories(test_io_fuzz_regressions PRIVATE ${PROJECT_SOURCE_DIR}/fuzz)
 twinmcs_add_test(test_io_scenario_writer SOURCES test_scenario_writer.cpp LIBS twinmcs_io)
+twinmcs_add_test(test_io_atomic_file SOURCES test_atomic_file.cpp LIBS twinmcs_io)

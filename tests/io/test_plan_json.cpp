@@ -104,8 +104,9 @@ namespace
         return text.replace(at, from.size(), to);
     }
 
-    // Checks that reading `text` throws a PlanError at `keyPath` whose reason contains `reasonPart`.
-    void checkRefused(const std::string &text, const std::string &keyPath, const std::string &reasonPart)
+    // Checks that reading `text` throws one PlanError, at `keyPath`, for exactly `reason`, with the message
+    // "bad.json: KEYPATH: REASON" ("bad.json: REASON" for the plan as a whole).
+    void checkRefused(const std::string &text, const std::string &keyPath, const std::string &reason)
     {
         try
         {
@@ -116,10 +117,9 @@ namespace
         {
             BOOST_CHECK_EQUAL(e.file(), "bad.json");
             BOOST_CHECK_EQUAL(e.keyPath(), keyPath);
-            BOOST_CHECK_MESSAGE(e.reason().find(reasonPart) != std::string::npos,
-                                "reason '" << e.reason() << "' lacks '" << reasonPart << "'");
-            const std::string expected = keyPath.empty() ? "bad.json: " : "bad.json: " + keyPath + ": ";
-            BOOST_CHECK_EQUAL(std::string(e.what()).rfind(expected, 0), 0u);
+            BOOST_CHECK_EQUAL(e.reason(), reason);
+            BOOST_CHECK_EQUAL(std::string(e.what()),
+                              (keyPath.empty() ? "bad.json: " : "bad.json: " + keyPath + ": ") + reason);
         }
     }
 
@@ -245,48 +245,61 @@ BOOST_AUTO_TEST_CASE(writer_refuses_what_the_reader_refuses)
 
 BOOST_AUTO_TEST_CASE(malformed_plans_are_refused_naming_the_key)
 {
-    checkRefused("{\"format\": ", "", "not valid JSON");
-    checkRefused("[1, 2]", "", "must be an object");
-    checkRefused(kFormatsExample + " trailing", "", "not valid JSON");
-    checkRefused(exampleWith("\"twinmcs-plan/1\"", "\"twinmcs-plan/2\""), "format", "twinmcs-plan/1");
+    checkRefused("{\"format\": ", "",
+                 "not valid JSON: parse error at line 1, column 12: syntax error while parsing value - unexpected "
+                 "end of input; expected '[', '{', or a literal");
+    checkRefused("[1, 2]", "", "must be an object, got array");
+    checkRefused(kFormatsExample + " trailing", "",
+                 "not valid JSON: parse error at line 13, column 5: syntax error while parsing value - invalid "
+                 "literal; last read: '9}}<U+000A>} tra'; expected end of input");
+    checkRefused(exampleWith("\"twinmcs-plan/1\"", "\"twinmcs-plan/2\""), "format",
+                 "must be \"twinmcs-plan/1\", got \"twinmcs-plan/2\"");
     checkRefused(exampleWith("\"format\": \"twinmcs-plan/1\",", ""), "format", "is required");
-    checkRefused(exampleWith("\"scenario\": \"paper-static-10\"", "\"scenario\": 10"), "scenario", "string");
+    checkRefused(exampleWith("\"scenario\": \"paper-static-10\"", "\"scenario\": 10"), "scenario",
+                 "must be a string, got number");
     checkRefused(exampleWith("\"planner\": \"twin-mcs\",", ""), "planner", "is required");
-    checkRefused(exampleWith("\"seed\": 7", "\"seed\": -7"), "seed", "non-negative integer");
-    checkRefused(exampleWith("\"seed\": 7", "\"seed\": 7.5"), "seed", "non-negative integer");
-    checkRefused(exampleWith("\"seed\": 7", "\"seed\": \"7\""), "seed", "non-negative integer");
-    checkRefused(exampleWith("\"exact\"", "\"Exact\""), "status", "must be one of");
-    checkRefused(exampleWith("\"exact\"", "\"success\""), "status", "must be one of");
-    checkRefused(exampleWith("0.0421", "-0.5"), "planning_time", ">= 0");
-    checkRefused(exampleWith("0.0421", "null"), "planning_time", "number");
+    checkRefused(exampleWith("\"seed\": 7", "\"seed\": -7"), "seed", "must be a non-negative integer, got -7");
+    checkRefused(exampleWith("\"seed\": 7", "\"seed\": 7.5"), "seed",
+                 "must be a non-negative integer that fits 64 bits, got 7.5");
+    checkRefused(exampleWith("\"seed\": 7", "\"seed\": \"7\""), "seed", "must be a non-negative integer, got string");
+    checkRefused(exampleWith("\"exact\"", "\"Exact\""), "status",
+                 "must be one of exact, approximate, invalid_start, invalid_goal, timeout, error; got \"Exact\"");
+    checkRefused(exampleWith("\"exact\"", "\"success\""), "status",
+                 "must be one of exact, approximate, invalid_start, invalid_goal, timeout, error; got \"success\"");
+    checkRefused(exampleWith("0.0421", "-0.5"), "planning_time", "must be >= 0, got -0.5");
+    checkRefused(exampleWith("0.0421", "null"), "planning_time", "must be a number, got null");
     checkRefused(exampleWith("\"status\": \"exact\",", "\"status\": \"exact\", \"message\": 3,"), "message",
-                 "string");
-    checkRefused(exampleWith("\"pairs\": [", "\"pairs\": 1, \"x\": ["), "pairs", "array");
+                 "must be a string, got number");
+    checkRefused(exampleWith("\"pairs\": [", "\"pairs\": 1, \"x\": ["), "pairs", "must be an array, got number");
     checkRefused(exampleWith("{\"name\": \"pair1\",", "{"), "pairs[0].name", "is required");
-    checkRefused(exampleWith("{\"name\": \"pair1\",", "{\"name\": [],"), "pairs[0].name", "string");
+    checkRefused(exampleWith("{\"name\": \"pair1\",", "{\"name\": [],"), "pairs[0].name",
+                 "must be a string, got array");
     checkRefused(exampleWith("\"waypoints\": [[0.0, 40, 60, 60, 60], [0.6, 51.2, 63.0, 71.1, 62.4]]",
                              "\"waypoints\": []"),
-                 "pairs[0].waypoints", "at least one");
+                 "pairs[0].waypoints", "must hold at least one waypoint");
     checkRefused(exampleWith("[0.6, 51.2, 63.0, 71.1, 62.4]", "[0.6, 51.2, 63.0, 71.1]"),
-                 "pairs[0].waypoints[1]", "exactly 5");
+                 "pairs[0].waypoints[1]", "must hold exactly 5 numbers [t, x_i, y_i, x_j, y_j], got 4 values");
     checkRefused(exampleWith("[0.6, 51.2, 63.0, 71.1, 62.4]", "[0.6, 51.2, 63.0, 71.1, 62.4, 1]"),
-                 "pairs[0].waypoints[1]", "exactly 5");
+                 "pairs[0].waypoints[1]", "must hold exactly 5 numbers [t, x_i, y_i, x_j, y_j], got 6 values");
     checkRefused(exampleWith("[0.6, 51.2, 63.0, 71.1, 62.4]", "[0.6, 51.2, \"63\", 71.1, 62.4]"),
-                 "pairs[0].waypoints[1][2]", "number");
+                 "pairs[0].waypoints[1][2]", "must be a number, got string");
     checkRefused(exampleWith("[0.6, 51.2, 63.0, 71.1, 62.4]", "[0.6, 51.2, 1e999, 71.1, 62.4]"),
-                 "", "number overflow");
-    checkRefused(exampleWith("[0.0, 40, 60, 60, 60]", "{\"t\": 0}"), "pairs[0].waypoints[0]", "array");
-    checkRefused(exampleWith("\"pairs\": [", "\"pairs\": [7, "), "pairs[0]", "object");
+                 "", "not valid JSON: number overflow parsing '1e999'");
+    checkRefused(exampleWith("[0.0, 40, 60, 60, 60]", "{\"t\": 0}"), "pairs[0].waypoints[0]",
+                 "must be an array, got object");
+    checkRefused(exampleWith("\"pairs\": [", "\"pairs\": [7, "), "pairs[0]", "must be an object, got number");
     checkRefused(exampleWith(",\n  \"metrics\": {\"pair1\": {\"path_length\": 451.2, \"steps\": 31, \"turns\": 9}}",
                              ""),
                  "metrics", "is required");
     checkRefused(exampleWith("\"metrics\": {\"pair1\"", "\"metrics\": {\"pair9\""), "metrics.pair1",
-                 "every pair needs metrics");
+                 "every pair needs metrics (path_length, steps, turns)");
     checkRefused(exampleWith("\"steps\": 31, ", ""), "metrics.pair1.steps", "is required");
-    checkRefused(exampleWith("\"steps\": 31", "\"steps\": 31.5"), "metrics.pair1.steps", "integer");
-    checkRefused(exampleWith("\"turns\": 9", "\"turns\": \"nine\""), "metrics.pair1.turns", "number");
+    checkRefused(exampleWith("\"steps\": 31", "\"steps\": 31.5"), "metrics.pair1.steps",
+                 "must be a non-negative integer, got 31.5");
+    checkRefused(exampleWith("\"turns\": 9", "\"turns\": \"nine\""), "metrics.pair1.turns",
+                 "must be a number, got string");
     checkRefused(exampleWith("\"path_length\": 451.2", "\"path_length\": -1"), "metrics.pair1.path_length",
-                 ">= 0");
+                 "must be >= 0, got -1");
     checkRefused(exampleWith("\"pairs\": [\n    {\"name\": \"pair1\",\n     \"waypoints\": [[0.0, 40, 60, 60, 60], "
                              "[0.6, 51.2, 63.0, 71.1, 62.4]]}\n  ]",
                              "\"pairs\": []"),
@@ -309,7 +322,7 @@ BOOST_AUTO_TEST_CASE(unknown_keys_are_accepted)
 BOOST_AUTO_TEST_CASE(oversized_text_is_refused)
 {
     const std::string huge(kMaxPlanBytes + 1, ' ');
-    checkRefused(huge, "", "larger than");
+    checkRefused(huge, "", "larger than the limit of 67108864 bytes");
 }
 
 BOOST_AUTO_TEST_CASE(files_round_trip_and_are_replaced_whole)
@@ -345,12 +358,12 @@ BOOST_AUTO_TEST_CASE(unreadable_files_are_refused)
 {
     const TempDir dir;
     BOOST_CHECK_EXCEPTION(readPlanFile((dir.path / "none.json").string()), PlanError, [&](const PlanError &e) {
-        return e.file() == (dir.path / "none.json").string() && e.reason().find("cannot open") != std::string::npos;
+        return e.file() == (dir.path / "none.json").string() && e.reason() == "cannot open: No such file or directory";
     });
     const std::string bad = (dir.path / "bad.json").string();
     std::ofstream(bad) << "{\"format\": \"twinmcs-plan/1\"}";
     BOOST_CHECK_EXCEPTION(readPlanFile(bad), PlanError,
-                          [&](const PlanError &e) { return e.file() == bad && e.keyPath() == "scenario"; });
+                          [&](const PlanError &e) { return std::string(e.what()) == bad + ": scenario: is required"; });
 }
 
 BOOST_AUTO_TEST_CASE(streams_and_pipes_are_read_under_their_names)

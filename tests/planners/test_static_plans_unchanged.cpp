@@ -12,10 +12,12 @@
 #include <twinmcs/io/ScenarioLoader.h>
 #include <twinmcs/planners/PlannerRegistry.h>
 #include <twinmcs/planners/ScenarioPlanner.h>
+#include <twinmcs/validity/PlanValidator.h>
 
 #include <ompl/util/Console.h>
 
 #include <cmath>
+#include <filesystem>
 #include <string>
 
 using namespace twinmcs;
@@ -69,4 +71,26 @@ BOOST_AUTO_TEST_CASE(twin_mcs_plans_as_before)
 BOOST_AUTO_TEST_CASE(rrtconnect_plans_as_before)
 {
     expectSamePlan("rrtconnect", 7);
+}
+
+BOOST_AUTO_TEST_CASE(golden_plans_are_valid_and_reach_their_goals)
+{
+    // The plans the others are compared with must themselves be right: what `twinmcs validate` checks (the
+    // independent PlanValidator: format, speeds, contacts at every instant, goals) finds nothing in any of them.
+    std::size_t count = 0;
+    for (const auto &entry : std::filesystem::directory_iterator("tests/data/golden"))
+    {
+        const Plan golden = readPlanFile(entry.path().string());
+        BOOST_TEST_CONTEXT(entry.path().string())
+        {
+            const PlanValidator validator(loadScenario("scenarios/" + golden.scenario + ".yaml"));
+            const std::vector<Violation> violations = validator.validate(golden);
+            BOOST_TEST(violations.empty(), (violations.empty() ? "" : violations.front().what));
+            BOOST_TEST((golden.status == PlanStatus::Exact));
+            BOOST_TEST(validator.goalMisses(golden).empty());
+            BOOST_TEST(!golden.pairs.empty());
+        }
+        ++count;
+    }
+    BOOST_TEST(count == 2u);
 }

@@ -76,9 +76,10 @@ def test_two_threads_planning_at_once_give_the_plans_of_one_thread(paper_static,
 
 
 def test_planning_releases_the_gil(paper_static):
-    # RRT* uses its whole time limit; meanwhile this thread keeps running Python only if the GIL is free.
-    worker = threading.Thread(target=twinmcs.plan, args=(paper_static,), kwargs={"planner": "rrtstar",
-                                                                                "time_limit": 1.0})
+    # RRT* runs 3000 iterations (a budget of work, not of time: the 600 s limit is a backstop); meanwhile this
+    # thread keeps running Python only if the GIL is free.
+    worker = threading.Thread(target=twinmcs.plan, args=(paper_static,),
+                              kwargs={"planner": "rrtstar", "time_limit": 600.0, "iterations": 3000})
     loops = 0
     worker.start()
     while worker.is_alive():
