@@ -118,26 +118,28 @@ namespace twinmcs
         return certified;
     }
 
-    bool CertifiedMotionValidator::checkMotion(const ompl::base::State *s1, const ompl::base::State *s2) const
+    bool CertifiedMotionValidator::tally(bool valid) const
     {
-        const bool ok = certifiedFraction(s1, s2) >= 1.0;
-        if (ok)
+        const std::lock_guard<std::mutex> lock(countMutex_);
+        if (valid)
             ++valid_;
         else
             ++invalid_;
-        return ok;
+        return valid;
+    }
+
+    bool CertifiedMotionValidator::checkMotion(const ompl::base::State *s1, const ompl::base::State *s2) const
+    {
+        const bool ok = certifiedFraction(s1, s2) >= 1.0;
+        return tally(ok);
     }
 
     bool CertifiedMotionValidator::checkMotion(const ompl::base::State *s1, const ompl::base::State *s2,
                                                std::pair<ompl::base::State *, double> &lastValid) const
     {
         const double u = certifiedFraction(s1, s2);
-        if (u >= 1.0)
-        {
-            ++valid_;
+        if (tally(u >= 1.0))
             return true;
-        }
-        ++invalid_;
         lastValid.second = u;
         if (lastValid.first != nullptr)
         {

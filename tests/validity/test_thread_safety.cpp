@@ -4,8 +4,9 @@
 // when 4 threads query one SpaceInformation at once (3 rounds) as when one thread asks alone. Each thread goes
 // through the same items in its own shuffled order, so the queries interleave differently in every thread.
 //
-// Not compared: OMPL's MotionValidator counters (valid_, invalid_), plain members of OMPL's base class that
-// every checkMotion() increments; they are statistics, not answers, and concurrent increments may lose counts.
+// OMPL's motion counters (valid_ and invalid_, plain members of OMPL's base class that every checkMotion()
+// increments) lose no counts either: each round adds exactly two checks per motion and thread. The threads run
+// under ThreadSanitizer too (scripts/test-tsan.sh), which found those increments racing before they were serialised.
 #define BOOST_TEST_MODULE thread_safety
 #include "../TestScale.h"
 
@@ -140,6 +141,8 @@ namespace twinmcs
             Workload &operator=(const Workload &) = delete;
 
             std::size_t size() const { return states_.size() + motions_.size(); }
+            /** The number of state items (the first ones). */
+            std::size_t stateCount() const { return states_.size(); }
             /** True if the states carry time (moving obstacles). */
             bool timed() const { return setup_.timed(); }
 
@@ -176,6 +179,13 @@ namespace twinmcs
                 return out;
             }
 
+            /** OMPL's counts of valid and invalid motions checked so far. */
+            std::pair<unsigned int, unsigned int> motionCounts() const
+            {
+                const auto &validator = si_->getMotionValidator();
+                return {validator->getValidMotionCount(), validator->getInvalidMotionCount()};
+            }
+
             std::size_t validStates() const
             {
                 return static_cast<std::size_t>(std::count_if(
@@ -196,6 +206,7 @@ namespace twinmcs
             std::vector<std::vector<std::size_t>> orders(kThreads, inOrder);
             for (unsigned int t = 0; t < kThreads; ++t)
                 std::shuffle(orders[t].begin(), orders[t].end(), std::mt19937(1000 * (round + 1) + t));
+            const auto countsBefore = work.motionCounts();
             std::vector<std::vector<Answer>> answers(kThreads);
             std::atomic<unsigned int> ready{0};
             std::vector<std::thread> threads;
@@ -209,6 +220,14 @@ namespace twinmcs
                 });
             for (std::thread &thread : threads)
                 thread.join();
+            // Every check counted: two per motion (with and without the last valid state) in every thread.
+            std::size_t validMotions = 0;
+            for (const Answer &a : reference)
+                validMotions += a.motionValid ? 1 : 0;
+            const std::size_t motions = work.size() - work.stateCount();
+            const auto countsAfter = work.motionCounts();
+            BOOST_TEST(countsAfter.first - countsBefore.first == 2 * kThreads * validMotions);
+            BOOST_TEST(countsAfter.second - countsBefore.second == 2 * kThreads * (motions - validMotions));
 
             for (unsigned int t = 0; t < kThreads; ++t)
             {
@@ -240,8 +259,16 @@ namespace twinmcs
             std::size_t validMotions = 0;
             for (const Answer &a : reference)
                 validMotions += a.motionValid ? 1 : 0;
-            BOOST_TEST_MESSAGE(file << ": " << work.validStates() << " of " << kStates << " states valid, "
-                                    << validMotions << " of " << kMotions << " motions valid");
+            const std::size_t validStates = work.validStates();
+            BOOST_TEST_MESSAGE(file << ": " << validStates << " of " << kStates << " states valid, " << validMotions
+                                    << " of " << kMotions << " motions valid");
+            // The mix the comparison means something on: both answers common among the states and among the
+            // motions (each at least a tenth), so that a thread answering "valid" or "invalid" throughout, or
+            // a motion check that stops at once, could not match the single-threaded answers by chance.
+            BOOST_TEST(validStates >= kStates / 10);
+            BOOST_TEST(kStates - validStates >= kStates / 10);
+            BOOST_TEST(validMotions >= kMotions / 10);
+            BOOST_TEST(kMotions - validMotions >= kMotions / 10);
             for (unsigned int round = 0; round < kRounds; ++round)
                 concurrentRound(work, inOrder, reference, round);
         }

@@ -6,6 +6,7 @@
 #include <ompl/base/MotionValidator.h>
 
 #include <memory>
+#include <mutex>
 #include <utility>
 
 namespace twinmcs
@@ -35,7 +36,9 @@ namespace twinmcs
      * obstacles at both ends but meets one in between is refused, and waiting in place (D_k = 0) is checked
      * too. The motions are directed (s2 before s1 in time is never valid).
      *
-     * const and thread-safe apart from OMPL's valid/invalid counters; no allocation, no logging.
+     * const and thread-safe, OMPL's valid/invalid motion counters included (they are plain members of OMPL's
+     * base class: their increments are serialised by a mutex, so concurrent checks lose no counts and do not
+     * race); no allocation, no logging.
      */
     class CertifiedMotionValidator : public ompl::base::MotionValidator
     {
@@ -68,9 +71,14 @@ namespace twinmcs
         /** Returns the certified fraction: 1 if the whole motion is valid, else the last certified one. */
         double certifiedFraction(const ompl::base::State *s1, const ompl::base::State *s2) const;
 
+        /** Counts one checked motion in OMPL's valid_ or invalid_ under countMutex_; returns `valid`. */
+        bool tally(bool valid) const;
+
         std::shared_ptr<const PairValidityChecker> checker_;
         /** The robot centres' speed limit on a space-time space (px/s); unused otherwise. */
         double maxSpeed_{0.0};
         unsigned int maxSteps_{100000};
+        /** Serialises the increments of valid_ and invalid_ (ThreadSanitizer found them racing). */
+        mutable std::mutex countMutex_;
     };
 }  // namespace twinmcs
