@@ -23,6 +23,7 @@
 #include <sstream>
 #include <string>
 #include <sys/wait.h>
+#include <unistd.h>
 #include <vector>
 
 using namespace twinmcs;
@@ -40,7 +41,9 @@ namespace
 
     std::string scratch(const std::string &name)
     {
-        const fs::path dir = fs::temp_directory_path() / "twinmcs-cli-conventions";
+        // One directory per process: the script file is rewritten by every shell() call, and two runs of this
+        // test at once (two build trees on one machine) must not run each other's scripts.
+        const fs::path dir = fs::temp_directory_path() / ("twinmcs-cli-conventions-" + std::to_string(::getpid()));
         fs::create_directories(dir);
         return (dir / name).string();
     }
