@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # Tests mirror the components: tests/<component>/ tests src/<component>/.
 add_subdirectory(model)
+add_subdirectory(files)
 add_subdirectory(io)
 add_subdirectory(collision)
 add_subdirectory(guide)

@@ -118,26 +118,27 @@ namespace twinmcs
         return certified;
     }
 
+    bool CertifiedMotionValidator::tally(bool valid) const
+    {
+        // OMPL's counters are plain unsigned ints of its base class, so std::atomic cannot hold them; the
+        // compilers' atomic built-ins make each increment one lock-free atomic operation (ThreadSanitizer found
+        // the plain increments racing).
+        __atomic_fetch_add(valid ? &valid_ : &invalid_, 1U, __ATOMIC_RELAXED);
+        return valid;
+    }
+
     bool CertifiedMotionValidator::checkMotion(const ompl::base::State *s1, const ompl::base::State *s2) const
     {
         const bool ok = certifiedFraction(s1, s2) >= 1.0;
-        if (ok)
-            ++valid_;
-        else
-            ++invalid_;
-        return ok;
+        return tally(ok);
     }
 
     bool CertifiedMotionValidator::checkMotion(const ompl::base::State *s1, const ompl::base::State *s2,
                                                std::pair<ompl::base::State *, double> &lastValid) const
     {
         const double u = certifiedFraction(s1, s2);
-        if (u >= 1.0)
-        {
-            ++valid_;
+        if (tally(u >= 1.0))
             return true;
-        }
-        ++invalid_;
         lastValid.second = u;
         if (lastValid.first != nullptr)
         {

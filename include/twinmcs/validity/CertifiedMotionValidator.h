@@ -35,7 +35,9 @@ namespace twinmcs
      * obstacles at both ends but meets one in between is refused, and waiting in place (D_k = 0) is checked
      * too. The motions are directed (s2 before s1 in time is never valid).
      *
-     * const and thread-safe apart from OMPL's valid/invalid counters; no allocation, no logging.
+     * const and thread-safe, OMPL's valid/invalid motion counters included (they are plain members of OMPL's
+     * base class: they are incremented atomically, so concurrent checks lose no counts and do not race); no
+     * allocation, no locking, no logging.
      */
     class CertifiedMotionValidator : public ompl::base::MotionValidator
     {
@@ -67,6 +69,9 @@ namespace twinmcs
     private:
         /** Returns the certified fraction: 1 if the whole motion is valid, else the last certified one. */
         double certifiedFraction(const ompl::base::State *s1, const ompl::base::State *s2) const;
+
+        /** Counts one checked motion in OMPL's valid_ or invalid_ (an atomic increment); returns `valid`. */
+        bool tally(bool valid) const;
 
         std::shared_ptr<const PairValidityChecker> checker_;
         /** The robot centres' speed limit on a space-time space (px/s); unused otherwise. */
