@@ -1,11 +1,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // How twinmcs scales with the size of the world: for generated worlds with 10, 100, 1,000 and 10,000
 // obstacles and 1, 2, 4 and 8 pairs, the time to build the scenario and its ScenarioSetup, to write it as
-// YAML and load it back, state and certified motion checks per second, planning with rrtconnect and twin-mcs
-// (status, time, and whether PlanValidator accepts the plan), and the process's peak RSS. Prints a Markdown
+// YAML and load it back, state and certified motion checks per second, planning with each planner of --planners
+// (default: joint rrtconnect and twin-mcs, prioritized rrtconnect, twin-mcs and strrtstar; status, time, and
+// whether PlanValidator accepts the plan), and the process's peak RSS. Prints a Markdown
 // table on standard output, progress on standard error:
-//   build/bench/bench_scale [--max-obstacles N] [--max-pairs P] [--time-limit S] [--state-checks N]
-//                           [--motion-checks N] [--seed N]
+//   build/bench/bench_scale [--min-obstacles N] [--max-obstacles N] [--min-pairs P] [--max-pairs P]
+//                           [--planners A,B,...] [--time-limit S] [--state-checks N] [--motion-checks N] [--seed N]
 // Worlds: the paper's 550 x 400 px world scaled by sqrt(obstacles / 10) in both directions, so the obstacle
 // density stays that of the paper's 10-obstacle world; circles, rotated rectangles and small star-shaped
 // polygons of the paper's sizes, drawn with a fixed seed, none within 100 px of the left and right edges,
@@ -14,6 +15,7 @@
 #include <twinmcs/io/ScenarioWriter.h>
 #include <twinmcs/model/ModelError.h>
 #include <twinmcs/model/Plan.h>
+#include <twinmcs/planners/PlannerRegistry.h>
 #include <twinmcs/planners/ScenarioPlanner.h>
 #include <twinmcs/planners/ScenarioSetup.h>
 #include <twinmcs/validity/PlanValidator.h>
@@ -57,8 +59,13 @@ namespace twinmcs
         /** What to run: every obstacle count and pair count up to the maxima. */
         struct Options
         {
+            std::size_t minObstacles{10};
             std::size_t maxObstacles{10000};
+            std::size_t minPairs{1};
             std::size_t maxPairs{8};
+            /** The planners of the table's planning columns, in order. */
+            std::vector<std::string> planners{"rrtconnect", "twin-mcs", "prioritized:rrtconnect", "prioritized:twin-mcs",
+                                              "prioritized:strrtstar"};
             double timeLimit{30.0};
             std::size_t stateChecks{200000};
             std::size_t motionChecks{5000};
@@ -290,8 +297,11 @@ namespace twinmcs
             measureStateChecks(setup, options.stateChecks, row);
             measureMotionChecks(setup, options.motionChecks, row);
             const PlanValidator validator(scenario);
-            for (const char *planner : {"rrtconnect", "twin-mcs"})
+            for (const std::string &planner : options.planners)
+            {
+                std::cerr << "bench_scale:   " << planner << "\n";
                 row.plans.push_back(planWith(scenario, validator, planner, options));
+            }
             row.peakRss = peakRssMiB();
             return row;
         }
@@ -300,15 +310,24 @@ namespace twinmcs
         {
             std::printf("| obstacles | pairs | world (px) | build + setup (ms) | of which setup (ms) | YAML (KiB) | "
                         "YAML write (ms) | YAML load + setup (ms) | state checks/s (valid) | "
-                        "motion checks/s (valid) | rrtconnect | twin-mcs | peak RSS (MiB) |\n");
-            std::printf("|---:|---:|---|---:|---:|---:|---:|---:|---:|---:|---|---|---:|\n");
+                        "motion checks/s (valid) |");
+            for (const std::string &planner : options.planners)
+                std::printf(" %s |", planner.c_str());
+            std::printf(" peak RSS (MiB) |\n|---:|---:|---|---:|---:|---:|---:|---:|---:|---:|");
+            for (std::size_t k = 0; k < options.planners.size(); ++k)
+                std::printf("---|");
+            std::printf("---:|\n");
             for (const Row &r : rows)
+            {
                 std::printf("| %zu | %zu | %.0f x %.0f | %.2f | %.2f | %.0f | %.2f | %.2f%s | %.0fk (%.0f %%) | "
-                            "%.1fk (%.0f %%) | %s | %s | %.1f |\n",
+                            "%.1fk (%.0f %%) |",
                             r.obstacles, r.pairs, r.width, r.height, r.buildMs, r.setupMs, r.yamlKiB, r.yamlWriteMs,
                             r.yamlLoadMs, r.yamlSame ? "" : " (differs!)", r.stateChecksPerSecond / 1000.0,
-                            100.0 * r.validStateShare, r.motionChecksPerSecond / 1000.0, 100.0 * r.validMotionShare,
-                            r.plans[0].c_str(), r.plans[1].c_str(), r.peakRss);
+                            100.0 * r.validStateShare, r.motionChecksPerSecond / 1000.0, 100.0 * r.validMotionShare);
+                for (const std::string &plan : r.plans)
+                    std::printf(" %s |", plan.c_str());
+                std::printf(" %.1f |\n", r.peakRss);
+            }
             std::printf("\nTime limit %.0f s per plan, seed %u, %zu state checks and %zu motion checks per row; "
                         "load times are the best of %d. Planning times are planScenario's (its own ScenarioSetup included); peak RSS is the "
                         "process's high-water mark so far (rows run in table order). YAML round trips are exact unless "
@@ -333,8 +352,22 @@ namespace twinmcs
                 {
                     if (key == "--max-obstacles")
                         options.maxObstacles = std::stoul(value);
+                    else if (key == "--min-obstacles")
+                        options.minObstacles = std::stoul(value);
                     else if (key == "--max-pairs")
                         options.maxPairs = std::stoul(value);
+                    else if (key == "--min-pairs")
+                        options.minPairs = std::stoul(value);
+                    else if (key == "--planners")
+                    {
+                        options.planners.clear();
+                        std::stringstream list(value);
+                        for (std::string name; std::getline(list, name, ',');)
+                        {
+                            PlannerRegistry::builtIn().find(name);
+                            options.planners.push_back(name);
+                        }
+                    }
                     else if (key == "--time-limit")
                         options.timeLimit = std::stod(value);
                     else if (key == "--state-checks")
@@ -355,10 +388,12 @@ namespace twinmcs
                     return false;
                 }
             }
-            if (options.maxPairs == 0 || options.maxPairs > 16 || options.stateChecks == 0 ||
+            if (options.maxPairs == 0 || options.maxPairs > 16 || options.minPairs == 0 || options.minObstacles < 10 ||
+                options.planners.empty() || options.stateChecks == 0 ||
                 options.motionChecks == 0 || options.seed == 0 || !(options.timeLimit > 0.0))
             {
-                std::cerr << "bench_scale: pairs must be 1..16, counts, seed and time limit positive\n";
+                std::cerr << "bench_scale: pairs must be 1..16, at least 10 obstacles, counts, seed and time limit positive, "
+                             "some planners\n";
                 return false;
             }
             return true;
@@ -369,8 +404,8 @@ namespace twinmcs
             Options options;
             if (!parse(argc, argv, options))
             {
-                std::cerr << "usage: bench_scale [--max-obstacles N] [--max-pairs P] [--time-limit S] "
-                             "[--state-checks N] [--motion-checks N] [--seed N]\n";
+                std::cerr << "usage: bench_scale [--min-obstacles N] [--max-obstacles N] [--min-pairs P] [--max-pairs P] "
+                             "[--planners A,B,...] [--time-limit S] [--state-checks N] [--motion-checks N] [--seed N]\n";
                 return 2;
             }
             // Seeded before any OMPL generator exists. planScenario seeds OMPL again for every plan, which OMPL
@@ -384,6 +419,8 @@ namespace twinmcs
             for (std::size_t obstacles = 10; obstacles <= options.maxObstacles; obstacles *= 10)
                 for (std::size_t pairs = 1; pairs <= options.maxPairs; pairs *= 2)
                 {
+                    if (obstacles < options.minObstacles || pairs < options.minPairs)
+                        continue;
                     std::cerr << "bench_scale: " << obstacles << " obstacles, " << pairs << " pairs\n";
                     rows.push_back(measure(obstacles, pairs, options, yamlFile));
                 }

@@ -10,7 +10,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <string>
+#include <utility>
 
 namespace twinmcs
 {
@@ -132,9 +134,20 @@ namespace twinmcs
     }  // namespace
 
     CollisionWorld::CollisionWorld(const WorldBounds &bounds, const std::vector<Obstacle> &obstacles,
-                                   const PairGeometry &pair)
-      : bounds_(bounds), pair_(pair), obstacleCount_(obstacles.size())
+                                   const PairGeometry &pair, std::vector<PairTrajectory> movingPairs)
+      : bounds_(bounds), pair_(pair), obstacleCount_(obstacles.size()), movingPairs_(std::move(movingPairs))
     {
+        for (const PairTrajectory &trajectory : movingPairs_)
+            for (std::size_t k = 0; k < trajectory.segmentCount(); ++k)
+            {
+                const PairPose a = trajectory.poseAtWaypoint(k), b = trajectory.poseAtWaypoint(k + 1);
+                const double travel = (b.center - a.center).norm() +
+                                      pair_.reach(std::max(a.separation, b.separation)) *
+                                          std::abs(PairTrajectory::headingDelta(a.heading, b.heading)) +
+                                      0.5 * std::abs(b.separation - a.separation);
+                const double duration = trajectory.waypoints()[k + 1][0] - trajectory.waypoints()[k][0];
+                maxObstacleSpeed_ = std::max(maxObstacleSpeed_, travel / duration);
+            }
         std::vector<ConvexPiece> moving;
         for (std::size_t o = 0; o < obstacles.size(); ++o)
         {
@@ -180,6 +193,10 @@ namespace twinmcs
     double CollisionWorld::obstacleClearance(const PairPose &pose, double t, double cap) const
     {
         double best = staticObstacleClearance(pose, cap);
+        for (std::size_t k = 0; k < movingPairs_.size() && best > 0.0; ++k)
+        {
+            best = std::min(best, pairClearance(pose, movingPairs_[k].poseAt(t), best));
+        }
         if (staticPieceCount_ == pieces_.size() || !(best > 0.0))
         {
             return best;
@@ -289,6 +306,59 @@ namespace twinmcs
         if (apart >= cap)
             return cap;
         return std::min(cap, shapeDistance(shapeOf(pair_, a), shapeOf(pair_, b), pair_.robotRadius()));
+    }
+
+    double CollisionWorld::movingPairsClearFrom(const PairPose &pose, double clearance) const
+    {
+        double from = 0.0;
+        for (const PairTrajectory &trajectory : movingPairs_)
+        {
+            const double cap = 2.0 * clearance + 1.0;
+            if (pairClearance(pose, trajectory.poseAt(trajectory.endTime()), cap) <= clearance)
+            {
+                return std::numeric_limits<double>::infinity();
+            }
+            // The latest time in [a, b] at which the moving pair may be within `clearance` (or `from` if none):
+            // the clearance at a minus how far the pair's points can move by b is a lower bound over [a, b].
+            const auto latestClose = [&](auto &&self, double a, double b, double speed) -> double {
+                if (b <= from)
+                {
+                    return from;
+                }
+                const double c = pairClearance(pose, trajectory.poseAt(a), cap + speed * (b - a));
+                if (c - speed * (b - a) > clearance)
+                {
+                    return from;
+                }
+                if (b - a < 1e-6)
+                {
+                    return b;
+                }
+                const double middle = 0.5 * (a + b);
+                const double later = self(self, middle, b, speed);
+                return later > from ? later : self(self, a, middle, speed);
+            };
+            for (std::size_t k = trajectory.segmentCount(); k-- > 0;)
+            {
+                const Waypoint &a = trajectory.waypoints()[k], &b = trajectory.waypoints()[k + 1];
+                if (b[0] <= from)
+                {
+                    break;
+                }
+                const PairPose pa = PairTrajectory::poseOf(a), pb = PairTrajectory::poseOf(b);
+                const double travel = (pb.center - pa.center).norm() +
+                                      pair_.reach(std::max(pa.separation, pb.separation)) *
+                                          std::abs(PairTrajectory::headingDelta(pa.heading, pb.heading)) +
+                                      0.5 * std::abs(pb.separation - pa.separation);
+                const double latest = latestClose(latestClose, a[0], b[0], travel / (b[0] - a[0]));
+                if (latest > from)
+                {
+                    from = latest;
+                    break;
+                }
+            }
+        }
+        return from;
     }
 
     double CollisionWorld::clearance(const PairPose &pose, double t, double cap) const

@@ -3,6 +3,7 @@
 #include <twinmcs/planners/CuckooSearchPlanner.h>
 #include <twinmcs/planners/ImperialistFireflyPlanner.h>
 #include <twinmcs/planners/PlannerRegistry.h>
+#include <twinmcs/planners/PrioritizedPlanner.h>
 #include <twinmcs/planners/ShortestDistancePlanner.h>
 #include <twinmcs/planners/TwinMCS.h>
 
@@ -93,6 +94,18 @@ namespace twinmcs
             registry.add(stepwise<ImperialistFireflyPlanner>("icfa", "ICFA: step-wise imperialist competitive firefly algorithm (Sadhu, Rakshit & Konar 2016), a paper competitor"));
             registry.add(stepwise<ArtificialBeeColonyPlanner>("abco", "ABCO: step-wise artificial bee colony (Karaboga & Basturk 2007), a paper competitor"));
             registry.add(stepwise<ShortestDistancePlanner>("sda", "SDA: step-wise shortest distance enumeration (Ali et al. 2016), a paper competitor"));
+            // Prioritised planning over every planner that plans in space-time.
+            const std::vector<PlannerInfo> planners = registry.planners();
+            for (const PlannerInfo &inner : planners)
+                if (inner.dynamic)
+                    registry.add({"prioritized:" + inner.name,
+                                  "Prioritised planning: one pair at a time in space-time with " + inner.name +
+                                      ", earlier pairs as moving obstacles (Erdmann & Lozano-Perez 1987; Cap et al. 2015)",
+                                  false, false,
+                                  [inner](const ompl::base::SpaceInformationPtr &si) -> ompl::base::PlannerPtr {
+                                      return std::make_shared<PrioritizedPlanner>(si, inner);
+                                  },
+                                  true});
             return registry;
         }
     }  // namespace

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include <twinmcs/model/Version.h>
 #include <twinmcs/planners/PlanSeeding.h>
+#include <twinmcs/planners/PrioritizedPlanner.h>
 #include <twinmcs/planners/RejectionPathLengthObjective.h>
 #include <twinmcs/planners/ScenarioPlanner.h>
 #include <twinmcs/planners/ScenarioSetup.h>
@@ -112,6 +113,12 @@ namespace twinmcs
 
     Plan planScenario(const Scenario &scenario, const PlanRequest &request, const PlannerRegistry &registry)
     {
+        return planScenario(scenario, request, registry, PlanSurroundings{});
+    }
+
+    Plan planScenario(const Scenario &scenario, const PlanRequest &request, const PlannerRegistry &registry,
+                      const PlanSurroundings &surroundings)
+    {
         if (!std::isfinite(request.timeLimit) || request.timeLimit <= 0.0)
             throw ompl::Exception("the time limit must be finite and positive, got " + std::to_string(request.timeLimit));
         const PlannerInfo &info = registry.find(request.planner);
@@ -125,7 +132,7 @@ namespace twinmcs
         std::optional<ScenarioSetup> made;
         ompl::base::PlannerPtr planner;
         seeding.run([&] {
-            made.emplace(scenario);
+            made.emplace(scenario, surroundings.movingPairs);
             planner = info.make(made->spaceInformation());
             applyPlannerParams(*planner, named.planner, named.params);
         });
@@ -148,6 +155,31 @@ namespace twinmcs
             return failedPlan(scenario, named, PlanStatus::InvalidStart, why);
         if (const std::string why = setup.describeInvalidEndpoint(false); !why.empty())
             return failedPlan(scenario, named, PlanStatus::InvalidGoal, why);
+
+        ompl::base::PlannerTerminationCondition ptc = ompl::base::timedPlannerTerminationCondition(request.timeLimit);
+        if (request.maxIterations > 0)
+        {
+            // Counts evaluations of the condition, which planners make once per iteration.
+            // Atomic: some planners evaluate the condition from a second thread too (OMPL's PRM looks for a
+            // solution in one); their count then depends on timing, so the budget does not make them reproducible.
+            auto calls = std::make_shared<std::atomic<unsigned long>>(0);
+            const unsigned long budget = request.maxIterations;
+            ptc = ompl::base::plannerOrTerminationCondition(
+                ptc, ompl::base::PlannerTerminationCondition([calls, budget] { return ++*calls > budget; }));
+        }
+        if (surroundings.stop)
+            ptc = ompl::base::plannerOrTerminationCondition(ptc, ompl::base::PlannerTerminationCondition(surroundings.stop));
+
+        // Prioritised planning plans pair by pair, each through planScenario again.
+        if (auto *prioritized = dynamic_cast<PrioritizedPlanner *>(planner.get()))
+        {
+            seeding.run([&] { planner->setProblemDefinition(setup.makeProblemDefinition()); });
+            prioritized->setScenario(scenario, named, registry);
+            prioritized->solve(ptc);
+            Plan plan = prioritized->plan();
+            plan.planningTime = ompl::time::seconds(ompl::time::now() - started);
+            return plan;
+        }
 
         ompl::base::ProblemDefinitionPtr pdef;
         // The times of the first exact path and of the last better one, for planners that report them (RRT*, the
@@ -175,17 +207,6 @@ namespace twinmcs
             planner->setup();
         });
 
-        ompl::base::PlannerTerminationCondition ptc = ompl::base::timedPlannerTerminationCondition(request.timeLimit);
-        if (request.maxIterations > 0)
-        {
-            // Counts evaluations of the condition, which planners make once per iteration.
-            // Atomic: some planners evaluate the condition from a second thread too (OMPL's PRM looks for a
-            // solution in one); their count then depends on timing, so the budget does not make them reproducible.
-            auto calls = std::make_shared<std::atomic<unsigned long>>(0);
-            const unsigned long budget = request.maxIterations;
-            ptc = ompl::base::plannerOrTerminationCondition(
-                ptc, ompl::base::PlannerTerminationCondition([calls, budget] { return ++*calls > budget; }));
-        }
         const ompl::base::PlannerStatus solved = planner->solve(ptc);
         const double solvedAt = ompl::time::seconds(ompl::time::now() - started);
 

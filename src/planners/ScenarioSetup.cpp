@@ -15,21 +15,25 @@
 #include <algorithm>
 #include <boost/math/constants/constants.hpp>
 #include <cmath>
+#include <utility>
 
 namespace twinmcs
 {
     namespace
     {
-        double horizonOf(const Scenario &scenario)
+        double horizonOf(const Scenario &scenario, const CollisionWorld &world)
         {
-            if (!scenario.hasMovingObstacles())
+            if (!world.hasMovingObstacles())
                 return 0.0;
+            double latestEnd = 0.0;
+            for (const PairTrajectory &other : world.movingPairs())
+                latestEnd = std::max(latestEnd, other.endTime());
             double longest = 0.0;
             for (const PairSpec &pair : scenario.pairs())
                 longest = std::max(longest, PairTrajectory::minimumDuration(PairPose::fromPlacement(pair.start()),
                                                                             PairPose::fromPlacement(pair.goal()),
                                                                             scenario.robot().maxSpeed()));
-            return 30.0 + 6.0 * longest;
+            return 30.0 + 6.0 * longest + latestEnd;
         }
 
         ompl::base::StateSpacePtr makePairSpace(const Scenario &scenario, const CollisionWorld &world)
@@ -67,11 +71,12 @@ namespace twinmcs
         }
     }  // namespace
 
-    ScenarioSetup::ScenarioSetup(const Scenario &scenario)
+    ScenarioSetup::ScenarioSetup(const Scenario &scenario, std::vector<PairTrajectory> movingPairs)
       : scenario_(scenario)
       , world_(std::make_shared<CollisionWorld>(scenario.bounds(), scenario.obstacles(),
-                                                PairGeometry(scenario.robot().radius(), scenario.stick().width())))
-      , horizon_(horizonOf(scenario_))
+                                                PairGeometry(scenario.robot().radius(), scenario.stick().width()),
+                                                std::move(movingPairs)))
+      , horizon_(horizonOf(scenario_, *world_))
       , space_(makeSpace(scenario_, *world_, horizon_))
       , si_(std::make_shared<ompl::base::SpaceInformation>(space_))
       , view_(space_)
@@ -88,6 +93,10 @@ namespace twinmcs
         PlanSeeding::seeded([this] { si_->setup(); });
         if (auto *spaceTime = dynamic_cast<SpaceTimePairStateSpace *>(space_.get()))
             spaceTime->setOrigin(SpaceTimePairStateSpace::pairState(startState().get()));
+        for (const PairSpec &pair : scenario_.pairs())
+            goalFreeFrom_ = std::max(goalFreeFrom_, world_->movingPairsClearFrom(
+                                                        PairPose::fromPlacement(pair.goal()),
+                                                        PairValidityChecker::kDefaultSafetyMargin + scenario_.goalTolerance()));
     }
 
     ompl::base::ScopedState<> ScenarioSetup::jointState(bool start) const
@@ -123,8 +132,11 @@ namespace twinmcs
             return pdef;
         }
         pdef->addStartState(startState());
-        pdef->setGoal(std::make_shared<SpaceTimeGoalRegion>(si_, SpaceTimePairStateSpace::pairState(goalState().get()),
-                                                            scenario_.goalTolerance()));
+        auto goal = std::make_shared<SpaceTimeGoalRegion>(si_, SpaceTimePairStateSpace::pairState(goalState().get()),
+                                                          scenario_.goalTolerance());
+        // A goal that a moving pair parks on is never reached: later than every state.
+        goal->setEarliestTime(std::min(goalFreeFrom_, horizon_ + 1.0));
+        pdef->setGoal(goal);
         return pdef;
     }
 

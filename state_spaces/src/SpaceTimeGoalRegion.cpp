@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 namespace twinmcs
@@ -35,13 +36,25 @@ namespace twinmcs
 
     double SpaceTimeGoalRegion::distanceGoal(const ompl::base::State *state) const
     {
-        return space_->pairSpace()->distance(SpaceTimePairStateSpace::pairState(state), goal_.get());
+        const double d = space_->pairSpace()->distance(SpaceTimePairStateSpace::pairState(state), goal_.get());
+        const double wait = earliestTime_ - SpaceTimePairStateSpace::time(state);
+        if (wait > 0.0)
+            return std::nextafter(d + getThreshold() + space_->maxSpeed() * wait, std::numeric_limits<double>::infinity());
+        return d;
+    }
+
+    void SpaceTimeGoalRegion::setEarliestTime(double t)
+    {
+        if (!std::isfinite(t) || t < 0.0)
+            throw ompl::Exception("SpaceTimeGoalRegion", "earliest time must be finite and >= 0, got " + std::to_string(t));
+        earliestTime_ = t;
     }
 
     void SpaceTimeGoalRegion::sampleGoal(ompl::base::State *state) const
     {
         space_->pairSpace()->copyState(SpaceTimePairStateSpace::pairState(state), goal_.get());
-        const double earliest = std::min(space_->earliestArrival(goal_.get()), space_->horizon());
+        const double earliest =
+            std::min(std::max(space_->earliestArrival(goal_.get()), earliestTime_), space_->horizon());
         SpaceTimePairStateSpace::setTime(state, rng_.uniformReal(earliest, space_->horizon()));
     }
 }  // namespace twinmcs

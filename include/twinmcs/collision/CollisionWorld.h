@@ -5,6 +5,7 @@
 #include <twinmcs/collision/PairGeometry.h>
 #include <twinmcs/model/PairPose.h>
 #include <twinmcs/model/Obstacle.h>
+#include <twinmcs/model/PairTrajectory.h>
 #include <twinmcs/model/WorldBounds.h>
 
 #include <cstddef>
@@ -28,8 +29,15 @@ namespace twinmcs
     class CollisionWorld
     {
     public:
-        /** @throws ModelError if an obstacle cannot be decomposed into convex pieces. */
-        CollisionWorld(const WorldBounds &bounds, const std::vector<Obstacle> &obstacles, const PairGeometry &pair);
+        /**
+         * @param movingPairs other pairs of this world's geometry that move along timed trajectories (before
+         *        its first waypoint a pair is at its first, after its last at its last, for ever): obstacles
+         *        for obstacleClearance() and clearance() at their pose at the query's time (prioritised
+         *        planning: the pairs planned before). A trajectory of one waypoint is a pair parked for ever.
+         * @throws ModelError if an obstacle cannot be decomposed into convex pieces.
+         */
+        CollisionWorld(const WorldBounds &bounds, const std::vector<Obstacle> &obstacles, const PairGeometry &pair,
+                       std::vector<PairTrajectory> movingPairs = {});
         ~CollisionWorld();
         CollisionWorld(const CollisionWorld &) = delete;
         CollisionWorld &operator=(const CollisionWorld &) = delete;
@@ -42,14 +50,20 @@ namespace twinmcs
         const std::vector<ConvexPiece> &pieces() const { return pieces_; }
         /** Number of scenario obstacles. */
         std::size_t obstacleCount() const { return obstacleCount_; }
-        /** True if some obstacle moves. */
-        bool hasMovingObstacles() const { return maxObstacleSpeed_ > 0.0; }
-        /** An upper bound on the speed of every obstacle's points (px/s); 0 in a static world. */
+        /** The other pairs moving along trajectories (constructor), in the order given. */
+        const std::vector<PairTrajectory> &movingPairs() const { return movingPairs_; }
+        /** True if some obstacle moves or some moving pair is given: states then need time. */
+        bool hasMovingObstacles() const { return maxObstacleSpeed_ > 0.0 || !movingPairs_.empty(); }
+        /**
+         * An upper bound on the speed of every obstacle's points and of every point of a moving pair (px/s; a
+         * pair's segment moves its points at most |dc| + reach |dheading| + |ds| / 2 over its duration); 0 in
+         * a static world.
+         */
         double maxObstacleSpeed() const { return maxObstacleSpeed_; }
 
         /**
-         * Exact distance (px) between the pair at `pose` (two discs and the stick) and the nearest obstacle at
-         * time t (s), or `cap` if every obstacle is at least `cap` away. 0 when touching or overlapping.
+         * Exact distance (px) between the pair at `pose` (two discs and the stick) and the nearest obstacle or
+         * moving pair at time t (s), or `cap` if every one is at least `cap` away. 0 when touching or overlapping.
          */
         double obstacleClearance(const PairPose &pose, double t = 0.0, double cap = kNoCap) const;
 
@@ -75,7 +89,7 @@ namespace twinmcs
         double clearance(const PairPose &pose, double t = 0.0, double cap = kNoCap) const;
 
         /**
-         * Calls visit(obstacle, clearance) once for every scenario obstacle whose exact distance (px) from the
+         * Calls visit(obstacle, clearance) once for every scenario obstacle (moving pairs are not visited) whose exact distance (px) from the
          * pair at `pose` at time t (s) is below `radius` (px), with that distance (0 when touching or
          * overlapping); a non-convex obstacle is reported once, with the minimum over its convex pieces.
          * Uses the broadphase; allocation-free. The order of the visits is unspecified.
@@ -92,6 +106,15 @@ namespace twinmcs
                 const_cast<void *>(static_cast<const void *>(&visit)));
         }
 
+        /**
+         * The earliest time (s) from which every moving pair stays more than `clearance` (px) away from the pair
+         * parked at `pose` for ever: 0 if none ever comes that close, +infinity if one is parked that close at
+         * the end of its trajectory. Conservative: segments are split (by the displacement bound of the moving
+         * pair) until they are shown clear or are shorter than 1e-6 s, and an unresolved piece counts as close
+         * up to its end.
+         */
+        double movingPairsClearFrom(const PairPose &pose, double clearance) const;
+
         /** A cap meaning "no cap". */
         static constexpr double kNoCap = 1e300;
 
@@ -106,6 +129,7 @@ namespace twinmcs
         std::size_t staticPieceCount_{0};
         std::size_t obstacleCount_{0};
         double maxObstacleSpeed_{0.0};
+        std::vector<PairTrajectory> movingPairs_;
         std::unique_ptr<StaticBroadphase> broadphase_;
     };
 }  // namespace twinmcs

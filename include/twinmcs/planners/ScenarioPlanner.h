@@ -6,6 +6,7 @@
 #include <twinmcs/planners/PlannerRegistry.h>
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -32,6 +33,15 @@ namespace twinmcs
         unsigned long maxIterations{0};
     };
 
+    /** What a plan is made among besides its scenario (prioritised planning plans one pair among the others). */
+    struct PlanSurroundings
+    {
+        /** Other pairs moving along timed trajectories: obstacles to the scenario's pairs (ScenarioSetup). */
+        std::vector<PairTrajectory> movingPairs;
+        /** If set, the planner also stops when it returns true (an enclosing termination condition). */
+        std::function<bool()> stop;
+    };
+
     /**
      * Sets declared parameters of `planner` (named `name` in messages) by name, in order.
      * @throws ompl::Exception naming the planner for a parameter it does not declare
@@ -53,4 +63,8 @@ namespace twinmcs
      */
     Plan planScenario(const Scenario &scenario, const PlanRequest &request,
                       const PlannerRegistry &registry = PlannerRegistry::builtIn());
+
+    /** As above, among `surroundings` (other moving pairs, an enclosing stop condition). */
+    Plan planScenario(const Scenario &scenario, const PlanRequest &request, const PlannerRegistry &registry,
+                      const PlanSurroundings &surroundings);
 }  // namespace twinmcs

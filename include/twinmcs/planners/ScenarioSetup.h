@@ -27,8 +27,14 @@ namespace twinmcs
     class ScenarioSetup
     {
     public:
-        /** @throws ModelError if an obstacle cannot be decomposed; ompl::Exception on more pairs than supported. */
-        explicit ScenarioSetup(const Scenario &scenario);
+        /**
+         * @param movingPairs other pairs moving along timed trajectories, obstacles to this scenario's pairs
+         *        (CollisionWorld; prioritised planning). With any, the scenario is planned in space-time as if an
+         *        obstacle moved, the horizon grows by the latest end of a trajectory, and a goal counts as reached
+         *        only from goalFreeFrom() on.
+         * @throws ModelError if an obstacle cannot be decomposed; ompl::Exception on more pairs than supported.
+         */
+        explicit ScenarioSetup(const Scenario &scenario, std::vector<PairTrajectory> movingPairs = {});
 
         /** The scenario (a copy). */
         const Scenario &scenario() const { return scenario_; }
@@ -45,10 +51,18 @@ namespace twinmcs
          * to go straight from start to goal at robot.max_speed. 0 for a static scenario.
          */
         double horizon() const { return horizon_; }
+        /**
+         * The earliest time (s) from which the moving pairs stay clear, for ever, of every pose within
+         * goal_tolerance of the goal of every pair (CollisionWorld::movingPairsClearFrom with the safety margin
+         * plus goal_tolerance): a pair that parks at its goal earlier could be run over. 0 without moving pairs;
+         * +infinity if one parks too close to a goal.
+         */
+        double goalFreeFrom() const { return goalFreeFrom_; }
 
         /**
          * A problem definition with the start state (at t = 0) and the goal: a GoalState at the scenario's goal
-         * (static) or a SpaceTimeGoalRegion at it (moving obstacles: reached at any time), with threshold
+         * (static) or a SpaceTimeGoalRegion at it (moving obstacles: reached at any time from goalFreeFrom()
+         * on), with threshold
          * goal_tolerance. The pair-space distance bounds each robot's displacement, so any state within the
          * threshold has both robots of every pair within goal_tolerance of their goals.
          */
@@ -97,6 +111,7 @@ namespace twinmcs
         Scenario scenario_;
         std::shared_ptr<const CollisionWorld> world_;
         double horizon_{0.0};
+        double goalFreeFrom_{0.0};
         ompl::base::StateSpacePtr space_;
         ompl::base::SpaceInformationPtr si_;
         PairStateView view_;

@@ -29,9 +29,20 @@ namespace twinmcs
          */
         SpaceTimeGoalRegion(const ompl::base::SpaceInformationPtr &si, const ompl::base::State *goal, double threshold);
 
-        /** The pair-space distance of the state's configuration from the goal configuration. */
+        /**
+         * The pair-space distance of the state's configuration from the goal configuration; before the earliest
+         * time (setEarliestTime()), that plus the threshold plus maxSpeed times the time still to wait, so that
+         * such a state never satisfies the goal.
+         */
         double distanceGoal(const ompl::base::State *state) const override;
-        /** The goal configuration at a time drawn uniformly in [its earliest arrival, horizon], s. */
+        /**
+         * The goal counts as reached only at times >= t (s; default 0): e.g. when a pair parked earlier at its
+         * goal would still be run over by another pair. @throws ompl::Exception unless t is finite and >= 0.
+         */
+        void setEarliestTime(double t);
+        /** The earliest time at which the goal counts as reached, s. */
+        double getEarliestTime() const { return earliestTime_; }
+        /** The goal configuration at a time drawn uniformly in [its earliest arrival and earliest time, horizon], s. */
         void sampleGoal(ompl::base::State *state) const override;
         /** Unbounded: every sample has another time. */
         unsigned int maxSampleCount() const override { return std::numeric_limits<unsigned int>::max(); }
@@ -43,5 +54,6 @@ namespace twinmcs
         const SpaceTimePairStateSpace *space_;
         ompl::base::ScopedState<> goal_;
         mutable ompl::RNG rng_;
+        double earliestTime_{0.0};
     };
 }  // namespace twinmcs
