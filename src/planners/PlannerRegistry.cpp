@@ -4,6 +4,7 @@
 #include <twinmcs/planners/ImperialistFireflyPlanner.h>
 #include <twinmcs/planners/PlannerRegistry.h>
 #include <twinmcs/planners/PrioritizedPlanner.h>
+#include <twinmcs/planners/STRRTstar.h>
 #include <twinmcs/planners/ShortestDistancePlanner.h>
 #include <twinmcs/planners/TwinMCS.h>
 
@@ -94,6 +95,12 @@ namespace twinmcs
             registry.add(stepwise<ImperialistFireflyPlanner>("icfa", "ICFA: step-wise imperialist competitive firefly algorithm (Sadhu, Rakshit & Konar 2016), a paper competitor"));
             registry.add(stepwise<ArtificialBeeColonyPlanner>("abco", "ABCO: step-wise artificial bee colony (Karaboga & Basturk 2007), a paper competitor"));
             registry.add(stepwise<ShortestDistancePlanner>("sda", "SDA: step-wise shortest distance enumeration (Ali et al. 2016), a paper competitor"));
+            registry.add({"strrtstar", "ST-RRT*: bidirectional, asymptotically optimal space-time RRT*, minimum arrival time (Grothe et al. 2022)",
+                          true, false,
+                          [](const ompl::base::SpaceInformationPtr &si) -> ompl::base::PlannerPtr {
+                              return std::make_shared<STRRTstar>(si);
+                          },
+                          true});
             // Prioritised planning over every planner that plans in space-time.
             const std::vector<PlannerInfo> planners = registry.planners();
             for (const PlannerInfo &inner : planners)
