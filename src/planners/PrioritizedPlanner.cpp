@@ -2,6 +2,7 @@
 #include <twinmcs/collision/CollisionWorld.h>
 #include <twinmcs/model/Version.h>
 #include <twinmcs/planners/PrioritizedPlanner.h>
+#include <twinmcs/planners/ScenarioSetup.h>
 #include <twinmcs/validity/PairValidityChecker.h>
 
 #include <ompl/base/PlannerData.h>
@@ -67,6 +68,8 @@ namespace twinmcs
                                    &PrioritizedPlanner::getMaxReorders, "0:1:1000");
         declareParam<bool>("avoid_starts", this, &PrioritizedPlanner::setAvoidStarts,
                            &PrioritizedPlanner::getAvoidStarts, "0,1");
+        declareParam<bool>("optimize_pairs", this, &PrioritizedPlanner::setOptimizePairs,
+                           &PrioritizedPlanner::getOptimizePairs, "0,1");
         forwardInnerParameters();
         addPlannerProgressProperty("attempts INTEGER", [this] { return std::to_string(attempts_); });
         addPlannerProgressProperty("pairs planned INTEGER", [this] { return std::to_string(pairsPlanned_); });
@@ -236,6 +239,7 @@ namespace twinmcs
             PlanSurroundings surroundings;
             surroundings.movingPairs = others;
             surroundings.stop = [&ptc] { return ptc(); };
+            surroundings.firstSolution = !optimizePairs_;
             Plan sub = planScenario(single, request, *registry_, surroundings);
             OMPL_INFORM("%s: attempt %u, pair '%s' (%zu of %zu): %s in %.3f s of %.3f s", getName().c_str(), attempts_ + 1,
                         scenario.pairs()[k].name().c_str(), position + 1, n, toString(sub.status), sub.planningTime,
@@ -337,7 +341,11 @@ namespace twinmcs
                     plan_.pairs.push_back({spec.name(), {{0.0, spec.start().i.x(), spec.start().i.y(),
                                                           spec.start().j.x(), spec.start().j.y()}}});
             }
-            plan_.metrics = bestMetrics;
+            // The planned pairs keep their plans' figures (fitness evaluations, ...); the others get theirs here.
+            ScenarioSetup::addMetrics(scenario, plan_);
+            for (const auto &[pair, figures] : bestMetrics)
+                for (const auto &[key, value] : figures)
+                    plan_.metrics[pair].emplace(key, value);
             plan_.status = exact ? PlanStatus::Exact : PlanStatus::Approximate;
             if (exact)
                 for (auto &[pair, figures] : plan_.metrics)

@@ -4,6 +4,7 @@
 #include <twinmcs/state_spaces/SpaceTimeGoalRegion.h>
 #include <twinmcs/state_spaces/SpaceTimePairStateSpace.h>
 
+#include <ompl/base/OptimizationObjective.h>
 #include <ompl/base/PlannerData.h>
 #include <ompl/datastructures/NearestNeighborsGNAT.h>
 #include <ompl/geometric/PathGeometric.h>
@@ -574,7 +575,10 @@ namespace twinmcs
             }
             if (!grow && !connections_.empty())
                 updateBest();
-            if (std::isfinite(bestArrival_) && bestArrival_ <= minimumTime_ * (1.0 + 1e-9))
+            // Optimal, or good enough for the objective (planScenario's threshold: any path for a first solution).
+            if (std::isfinite(bestArrival_) &&
+                (bestArrival_ <= minimumTime_ * (1.0 + 1e-9) ||
+                 pdef_->getOptimizationObjective()->isSatisfied(ompl::base::Cost(bestArrival_))))
                 break;
         }
         si_->freeState(target);

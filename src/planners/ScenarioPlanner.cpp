@@ -192,7 +192,7 @@ namespace twinmcs
             // an optimising one keeps improving until its budget ends, and a step-wise planner with its anytime
             // improvement improves its own path until that converges.
             const auto *stepwise = dynamic_cast<const StepwisePlanner *>(planner.get());
-            if (!info.optimizing && !(stepwise != nullptr && stepwise->getAnytime()))
+            if ((!info.optimizing || surroundings.firstSolution) && !(stepwise != nullptr && stepwise->getAnytime()))
                 objective->setCostThreshold(objective->infiniteCost());
             pdef->setOptimizationObjective(objective);
             pdef->setIntermediateSolutionCallback([&](const ompl::base::Planner *,

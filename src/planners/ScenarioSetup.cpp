@@ -234,13 +234,13 @@ namespace twinmcs
         return pairs;
     }
 
-    void ScenarioSetup::addMetrics(Plan &plan) const
+    void ScenarioSetup::addMetrics(const Scenario &scenario, Plan &plan)
     {
         for (const PlanPair &pair : plan.pairs)
         {
-            const auto spec = std::find_if(scenario_.pairs().begin(), scenario_.pairs().end(),
+            const auto spec = std::find_if(scenario.pairs().begin(), scenario.pairs().end(),
                                            [&](const PairSpec &p) { return p.name() == pair.name; });
-            if (spec == scenario_.pairs().end() || pair.waypoints.empty())
+            if (spec == scenario.pairs().end() || pair.waypoints.empty())
                 continue;
             const PairMetrics m = computePairMetrics(PairTrajectory(pair.waypoints),
                                                      PairPose::fromPlacement(spec->goal()).center);

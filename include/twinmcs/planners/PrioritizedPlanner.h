@@ -62,6 +62,14 @@ namespace twinmcs
         bool getAvoidStarts() const { return avoidStarts_; }
 
         /**
+         * False (default): an optimising inner planner (strrtstar) stops at each pair's first path; true: it
+         * improves each pair's path for the pair's whole share of the time.
+         */
+        void setOptimizePairs(bool optimize) { optimizePairs_ = optimize; }
+        /** See setOptimizePairs(). */
+        bool getOptimizePairs() const { return optimizePairs_; }
+
+        /**
          * The problem: the scenario and the request (seed, simplify, time limit; the per-pair plans take their
          * seeds from request.seed, their time from what is left). Called by planScenario.
          */
@@ -103,6 +111,7 @@ namespace twinmcs
         std::string order_{"auto"};
         unsigned int maxReorders_{50};
         bool avoidStarts_{true};
+        bool optimizePairs_{false};
         std::optional<Scenario> scenario_;
         PlanRequest request_;
         const PlannerRegistry *registry_{nullptr};

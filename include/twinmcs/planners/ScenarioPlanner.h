@@ -40,6 +40,8 @@ namespace twinmcs
         std::vector<PairTrajectory> movingPairs;
         /** If set, the planner also stops when it returns true (an enclosing termination condition). */
         std::function<bool()> stop;
+        /** If true, an optimising planner stops at its first exact path too (its objective is met by any path). */
+        bool firstSolution{false};
     };
 
     /**

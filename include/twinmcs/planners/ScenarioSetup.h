@@ -93,7 +93,9 @@ namespace twinmcs
         std::vector<PlanPair> toPlanPairs(const ompl::geometric::PathGeometric &path) const;
 
         /** Fills plan.metrics from plan.pairs (path_length, steps, turns and the extended figures). */
-        void addMetrics(Plan &plan) const;
+        void addMetrics(Plan &plan) const { addMetrics(scenario_, plan); }
+        /** As above, for the pairs of `scenario`. */
+        static void addMetrics(const Scenario &scenario, Plan &plan);
 
         /**
          * The plan of a solution path: this scenario's name, `planner`, `seed`, status exact if the path's
