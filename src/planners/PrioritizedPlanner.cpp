@@ -233,9 +233,10 @@ namespace twinmcs
             request.seed = pairSeed(request_.seed, attempts_, position);
             request.simplify = request_.simplify;
             request.params = innerParams_;
-            // Every pair still to plan gets an equal share of the time left.
+            // Every pair still to plan gets an equal share of the time left, and one share is kept for a
+            // re-ordering: a pair that cannot be planned in this order does not take all the time.
             const double left = request_.timeLimit - ompl::time::seconds(ompl::time::now() - started_);
-            request.timeLimit = std::max(left, 1e-3) / static_cast<double>(n - position);
+            request.timeLimit = std::max(left, 1e-3) / static_cast<double>(n - position + 1);
             PlanSurroundings surroundings;
             surroundings.movingPairs = others;
             surroundings.stop = [&ptc] { return ptc(); };

@@ -147,8 +147,10 @@ namespace twinmcs
         view_ = std::make_unique<PairStateView>(si_->getStateSpace());
         maxSpeed_ = space->maxSpeed();
         horizon_ = space->horizon();
-        ompl::tools::SelfConfig config(si_, getName());
-        config.configurePlannerRange(range_);
+        // The default range is a fifth of the configuration space's extent: the time axis (horizon x max speed)
+        // would make OMPL's choice, a fifth of the whole extent, span the world.
+        if (range_ <= 0.0)
+            range_ = 0.2 * space->pairSpace()->getMaximumExtent();
         const auto distance = [this](const Motion *a, const Motion *b) { return si_->distance(a->state, b->state); };
         for (Tree *tree : {&startTree_, &goalTree_})
         {
@@ -536,6 +538,9 @@ namespace twinmcs
                 batchSamples = batchSize_;
                 continue;
             }
+            // Every sample drawn counts towards the batch, also one outside the bound or in collision: a bound
+            // too tight for any valid sample grows after a batch as well.
+            ++batchSamples;
             if (!sampleConditional(target))
                 continue;
             const bool grow = startSide;
@@ -547,7 +552,6 @@ namespace twinmcs
             Motion *added = extend(tree, grow, target, reached, from);
             if (added == nullptr)
                 continue;
-            ++batchSamples;
             if (!grow)
                 rewireGoalTree(added);
             // Connect: grow the other tree towards the new node until it reaches it or is trapped.
@@ -578,7 +582,8 @@ namespace twinmcs
             // Optimal, or good enough for the objective (planScenario's threshold: any path for a first solution).
             if (std::isfinite(bestArrival_) &&
                 (bestArrival_ <= minimumTime_ * (1.0 + 1e-9) ||
-                 pdef_->getOptimizationObjective()->isSatisfied(ompl::base::Cost(bestArrival_))))
+                 (pdef_->hasOptimizationObjective() &&
+                  pdef_->getOptimizationObjective()->isSatisfied(ompl::base::Cost(bestArrival_)))))
                 break;
         }
         si_->freeState(target);

@@ -34,3 +34,7 @@ twinmcs_add_test(test_planners_step_recovery SOURCES test_step_recovery.cpp LIBS
 set_tests_properties(test_planners_step_recovery PROPERTIES TIMEOUT 600)
 twinmcs_add_test(test_planners_path_improver SOURCES test_path_improver.cpp LIBS twinmcs_planners twinmcs_io)
 set_tests_properties(test_planners_path_improver PROPERTIES TIMEOUT 600)
+twinmcs_add_test(test_planners_prioritized_planner SOURCES test_prioritized_planner.cpp LIBS twinmcs_planners twinmcs_io)
+set_tests_properties(test_planners_prioritized_planner PROPERTIES TIMEOUT 600)
+twinmcs_add_test(test_planners_strrtstar SOURCES test_strrtstar.cpp LIBS twinmcs_planners twinmcs_io)
+set_tests_properties(test_planners_strrtstar PROPERTIES TIMEOUT 600)
