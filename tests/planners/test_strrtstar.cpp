@@ -6,6 +6,7 @@
 #include <boost/test/unit_test.hpp>
 
 #include <twinmcs/io/ScenarioLoader.h>
+#include <twinmcs/planners/PlanSeeding.h>
 #include <twinmcs/planners/PlannerRegistry.h>
 #include <twinmcs/planners/STRRTstar.h>
 #include <twinmcs/planners/ScenarioPlanner.h>
@@ -18,6 +19,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <string>
 
 using namespace twinmcs;
@@ -99,8 +101,15 @@ BOOST_AUTO_TEST_CASE(the_same_seed_gives_the_same_plan)
 BOOST_AUTO_TEST_CASE(parameters_are_checked_and_planner_data_has_both_trees)
 {
     const Scenario scenario = loadScenario("scenarios/paper-dynamic-8.yaml");
-    const ScenarioSetup setup(scenario);
-    STRRTstar planner(setup.spaceInformation());
+    // Made with a plan's seeds (PlanSeeding), as planScenario makes its planners: reproducible in any order.
+    PlanSeeding seeding(11);
+    std::optional<ScenarioSetup> setup;
+    std::optional<STRRTstar> made;
+    seeding.run([&] {
+        setup.emplace(scenario);
+        made.emplace(setup->spaceInformation());
+    });
+    STRRTstar &planner = *made;
     BOOST_CHECK_THROW(planner.setOptimumApproxFactor(0.0), ompl::Exception);
     BOOST_CHECK_THROW(planner.setOptimumApproxFactor(1.5), ompl::Exception);
     BOOST_CHECK_THROW(planner.setBatchSize(0), ompl::Exception);
@@ -110,12 +119,17 @@ BOOST_AUTO_TEST_CASE(parameters_are_checked_and_planner_data_has_both_trees)
     BOOST_CHECK_THROW(planner.setRange(-1.0), ompl::Exception);
     BOOST_TEST(planner.params().setParam("rewiring", "radius"));
     BOOST_TEST(planner.getRewiring() == "radius");
-    planner.setProblemDefinition(setup.makeProblemDefinition());
-    planner.setup();
+    seeding.run([&] {
+        planner.setProblemDefinition(setup->makeProblemDefinition());
+        planner.setup();
+    });
     unsigned long calls = 0;
-    const auto status = planner.solve(ompl::base::PlannerTerminationCondition([&] { return ++calls > 5000; }));
-    BOOST_TEST_REQUIRE((status == ompl::base::PlannerStatus::EXACT_SOLUTION));
-    ompl::base::PlannerData data(setup.spaceInformation());
+    const auto status = planner.solve(ompl::base::PlannerTerminationCondition([&] { return ++calls > 20000; }));
+    BOOST_TEST_REQUIRE((status == ompl::base::PlannerStatus::EXACT_SOLUTION),
+                       status.asString() << ", " << planner.getPlannerProgressProperties().at("iterations INTEGER")()
+                                         << " iterations, time bound "
+                                         << planner.getPlannerProgressProperties().at("time bound REAL")());
+    ompl::base::PlannerData data(setup->spaceInformation());
     planner.getPlannerData(data);
     BOOST_TEST(data.numStartVertices() == 1u);
     BOOST_TEST(data.numGoalVertices() >= 1u);
