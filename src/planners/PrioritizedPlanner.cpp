@@ -241,6 +241,7 @@ namespace twinmcs
             surroundings.movingPairs = others;
             surroundings.stop = [&ptc] { return ptc(); };
             surroundings.firstSolution = !optimizePairs_;
+            surroundings.spaceTime = true;
             Plan sub = planScenario(single, request, *registry_, surroundings);
             OMPL_INFORM("%s: attempt %u, pair '%s' (%zu of %zu): %s in %.3f s of %.3f s", getName().c_str(), attempts_ + 1,
                         scenario.pairs()[k].name().c_str(), position + 1, n, toString(sub.status), sub.planningTime,

@@ -132,7 +132,7 @@ namespace twinmcs
         std::optional<ScenarioSetup> made;
         ompl::base::PlannerPtr planner;
         seeding.run([&] {
-            made.emplace(scenario, surroundings.movingPairs);
+            made.emplace(scenario, surroundings.movingPairs, surroundings.spaceTime);
             planner = info.make(made->spaceInformation());
             applyPlannerParams(*planner, named.planner, named.params);
         });

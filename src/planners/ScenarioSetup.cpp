@@ -21,9 +21,9 @@ namespace twinmcs
 {
     namespace
     {
-        double horizonOf(const Scenario &scenario, const CollisionWorld &world)
+        double horizonOf(const Scenario &scenario, const CollisionWorld &world, bool spaceTime)
         {
-            if (!world.hasMovingObstacles())
+            if (!world.hasMovingObstacles() && !spaceTime)
                 return 0.0;
             double latestEnd = 0.0;
             for (const PairTrajectory &other : world.movingPairs())
@@ -71,12 +71,12 @@ namespace twinmcs
         }
     }  // namespace
 
-    ScenarioSetup::ScenarioSetup(const Scenario &scenario, std::vector<PairTrajectory> movingPairs)
+    ScenarioSetup::ScenarioSetup(const Scenario &scenario, std::vector<PairTrajectory> movingPairs, bool spaceTime)
       : scenario_(scenario)
       , world_(std::make_shared<CollisionWorld>(scenario.bounds(), scenario.obstacles(),
                                                 PairGeometry(scenario.robot().radius(), scenario.stick().width()),
                                                 std::move(movingPairs)))
-      , horizon_(horizonOf(scenario_, *world_))
+      , horizon_(horizonOf(scenario_, *world_, spaceTime))
       , space_(makeSpace(scenario_, *world_, horizon_))
       , si_(std::make_shared<ompl::base::SpaceInformation>(space_))
       , view_(space_)

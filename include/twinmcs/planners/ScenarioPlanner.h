@@ -42,6 +42,8 @@ namespace twinmcs
         std::function<bool()> stop;
         /** If true, an optimising planner stops at its first exact path too (its objective is met by any path). */
         bool firstSolution{false};
+        /** If true, the scenario is planned in space-time even if nothing moves (ScenarioSetup). */
+        bool spaceTime{false};
     };
 
     /**

@@ -32,9 +32,12 @@ namespace twinmcs
          *        (CollisionWorld; prioritised planning). With any, the scenario is planned in space-time as if an
          *        obstacle moved, the horizon grows by the latest end of a trajectory, and a goal counts as reached
          *        only from goalFreeFrom() on.
+         * @param spaceTime plan in space-time even if nothing moves (prioritised planning's pairs, for planners
+         *        that need time, such as strrtstar).
          * @throws ModelError if an obstacle cannot be decomposed; ompl::Exception on more pairs than supported.
          */
-        explicit ScenarioSetup(const Scenario &scenario, std::vector<PairTrajectory> movingPairs = {});
+        explicit ScenarioSetup(const Scenario &scenario, std::vector<PairTrajectory> movingPairs = {},
+                               bool spaceTime = false);
 
         /** The scenario (a copy). */
         const Scenario &scenario() const { return scenario_; }
