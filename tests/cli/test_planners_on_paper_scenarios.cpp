@@ -82,14 +82,22 @@ namespace
         BOOST_TEST(cli.run("validate " + scenario + " " + out, log) == 0, name << ": " << CliRunner::slurp(log));
     }
 
+    // ST-RRT* (space-time only, its budgets per scenario) and the prioritised planners (one pair at a time over
+    // each of the planners here) have their own tests: tests/planners/test_strrtstar.cpp and
+    // tests/planners/test_prioritized_planner.cpp.
+    bool testedElsewhere(const PlannerInfo &info)
+    {
+        return info.name == "strrtstar" || info.name.rfind("prioritized:", 0) == 0;
+    }
+
     // requireExactValidPlan for every registered planner (only those that support moving obstacles, with
-    // `dynamicOnly`) on every scenario of `scenarios`.
+    // `dynamicOnly`) on every scenario of `scenarios`, except those tested elsewhere.
     void everyPlannerValidatesOn(const std::vector<std::string> &scenarios, bool dynamicOnly)
     {
         const CliRunner cli;
         for (const PlannerInfo &info : PlannerRegistry::builtIn().planners())
         {
-            if (dynamicOnly && !info.dynamic)
+            if ((dynamicOnly && !info.dynamic) || testedElsewhere(info))
                 continue;
             for (const std::string &scenario : scenarios)
                 requireExactValidPlan(cli, info, scenario,
@@ -123,7 +131,7 @@ BOOST_AUTO_TEST_CASE(two_pairs_through_one_opening)
     const CliRunner cli;
     for (const PlannerInfo &info : PlannerRegistry::builtIn().planners())
     {
-        if (!info.dynamic)
+        if (!info.dynamic || testedElsewhere(info))
             continue;
         const bool global = info.name == "rrt" || info.name == "rrtconnect";
         requireExactValidPlan(cli, info, "scenarios/two-pairs-opening.yaml", info.name + "-opening",

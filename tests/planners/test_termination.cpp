@@ -10,6 +10,7 @@
 
 #include <twinmcs/io/ScenarioLoader.h>
 #include <twinmcs/planners/PlannerRegistry.h>
+#include <twinmcs/planners/PrioritizedPlanner.h>
 #include <twinmcs/planners/RejectionPathLengthObjective.h>
 #include <twinmcs/planners/ScenarioSetup.h>
 #include <twinmcs/validity/CertifiedMotionValidator.h>
@@ -233,7 +234,8 @@ namespace twinmcs
         {
             RunOutcome outcome;
             outcome.planner = info.name;
-            const ScenarioSetup setup(scenario);
+            // ST-RRT* plans in space-time only: it gets the space-time space of the static world.
+            const ScenarioSetup setup(scenario, {}, info.name == "strrtstar");
             auto counter = std::make_shared<CheckCounter>();
             installCounters(setup, counter);
             const ompl::base::SpaceInformationPtr &si = setup.spaceInformation();
@@ -248,6 +250,16 @@ namespace twinmcs
                     objective->setCostThreshold(objective->infiniteCost());
                 pdef->setOptimizationObjective(objective);
                 planner->setProblemDefinition(pdef);
+                // Prioritised planning plans the scenario pair by pair (planScenario on each, with its own setup,
+                // whose checks are not counted here): it stops on the condition's own evaluations, passed on to
+                // every pair's planner, with no time limit of its own.
+                if (auto *prioritized = dynamic_cast<PrioritizedPlanner *>(planner.get()))
+                {
+                    PlanRequest request;
+                    request.planner = info.name;
+                    request.timeLimit = 1e6;
+                    prioritized->setScenario(scenario, request);
+                }
                 planner->setup();
                 counter->checks.store(0);
                 started = ompl::time::now();
