@@ -30,6 +30,9 @@ namespace twinmcs
     {
     public:
         /**
+         * @param bounds the world's rectangle; leaving it is a collision.
+         * @param obstacles the scenario's obstacles, static and moving.
+         * @param pair the geometry of the pairs whose clearance is asked.
          * @param movingPairs other pairs of this world's geometry that move along timed trajectories (before
          *        its first waypoint a pair is at its first, after its last at its last, for ever): obstacles
          *        for obstacleClearance() and clearance() at their pose at the query's time (prioritised

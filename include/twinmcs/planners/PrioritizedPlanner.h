@@ -82,6 +82,7 @@ namespace twinmcs
          * avoid_starts), or TIMEOUT. ABORT without setScenario().
          */
         ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override;
+        /** Forgets the plan, the last order and the progress counters; the scenario and the parameters stay. */
         void clear() override;
         /** The start and the goal vertices of the joint space (the per-pair plans are in plan()). */
         void getPlannerData(ompl::base::PlannerData &data) const override;

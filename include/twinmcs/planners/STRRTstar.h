@@ -78,9 +78,18 @@ namespace twinmcs
         /** See setRewireFactor(). */
         double getRewireFactor() const { return rewireFactor_; }
 
+        /** Checks the space (a SpaceTimePairStateSpace; otherwise the planner stays not set up) and reads its
+         *  speed limit and horizon. */
         void setup() override;
+        /**
+         * Grows both trees until the condition fires; EXACT_SOLUTION with the earliest arrival found, TIMEOUT
+         * without a solution, INVALID_START without a start, UNRECOGNIZED_GOAL_TYPE unless the goal is a
+         * SpaceTimeGoalRegion, ABORT on a space that is not space-time.
+         */
         ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override;
+        /** Frees both trees and the sampler, and forgets the best arrival time. */
         void clear() override;
+        /** Both trees: start-tree edges parent to child, goal-tree edges child to parent (in time order). */
         void getPlannerData(ompl::base::PlannerData &data) const override;
 
         /** The best arrival time found (s), +infinity before a solution. */

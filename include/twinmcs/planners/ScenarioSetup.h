@@ -28,6 +28,7 @@ namespace twinmcs
     {
     public:
         /**
+         * @param scenario the world and its pairs; planned in space-time if it has moving obstacles.
          * @param movingPairs other pairs moving along timed trajectories, obstacles to this scenario's pairs
          *        (CollisionWorld; prioritised planning). With any, the scenario is planned in space-time as if an
          *        obstacle moved, the horizon grows by the latest end of a trajectory, and a goal counts as reached
