@@ -6,8 +6,9 @@
 # - the static library twinmcs_<NAME>, which links the static libraries of the components it depends on;
 #   tests link these, so a component's tests build without the components above it;
 # - the installed shared library twinmcs, which is the objects of every component together.
-# A component can only include from the components it lists, so the one-way flow of
-# docs/architecture.md is enforced by the build. Component dependencies are named twinmcs_<other>.
+# A component links only the components it lists, so a wrong-way call of docs/architecture.md's one-way flow
+# does not link; its includes are not restricted yet (every component sees include/). Component dependencies
+# are named twinmcs_<other>.
 function(twinmcs_add_component name)
   cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
   set(target twinmcs_${name})

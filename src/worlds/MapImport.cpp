@@ -3,6 +3,8 @@
 
 #include <twinmcs/io/InputError.h>
 
+#include "WorldSupport.h"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -11,13 +13,13 @@ namespace twinmcs
 {
     namespace
     {
-        // The paper's robots and sticks, px.
-        constexpr double kRobotRadius = 5.0;
-        constexpr double kMaxSpeed = 20.0;
-        constexpr double kStickLength = 20.0;
-        constexpr double kStickWidth = 10.0;
-        constexpr double kStickTolerance = 0.5;
-        constexpr double kGoalTolerance = 2.0;
+        // The paper's robots and sticks, px (WorldSupport.h).
+        using detail::kGoalTolerance;
+        using detail::kMaxSpeed;
+        using detail::kRobotRadius;
+        using detail::kStickLength;
+        using detail::kStickTolerance;
+        using detail::kStickWidth;
 
         bool blocked(MapCell c, bool unknownOccupied)
         {

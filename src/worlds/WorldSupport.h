@@ -20,10 +20,10 @@ namespace twinmcs::detail
 {
     // its robot centres: 30 px long, 10 px wide, inside a disc of radius 15 around the stick centre.
     inline constexpr double kRobotRadius = 5.0;
-    inline constexpr double kMaxSpeed = 20.0;
+    inline constexpr double kMaxSpeed = RobotSpec::kDefaultMaxSpeed;
     inline constexpr double kStickLength = 20.0;
     inline constexpr double kStickWidth = 10.0;
-    inline constexpr double kStickTolerance = 0.5;
+    inline constexpr double kStickTolerance = StickSpec::kDefaultTolerance;
     inline constexpr double kGoalTolerance = 2.0;
     inline constexpr double kHalfStick = kStickLength / 2.0;
     inline constexpr double kReach = kHalfStick + kRobotRadius;

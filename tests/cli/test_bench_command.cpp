@@ -3,6 +3,7 @@
 #include <boost/test/unit_test.hpp>
 
 #include "../RequiredTools.h"
+#include "../TestScratch.h"
 #include "../TestText.h"
 #include "CliRunner.h"
 
@@ -12,7 +13,6 @@
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
 using namespace twinmcs;
@@ -20,29 +20,10 @@ namespace fs = boost::filesystem;
 
 namespace
 {
+    using twinmcs::test::Scratch;
+
     const std::string kPngSignature("\x89PNG\r\n\x1a\n", 8);
     const std::string kScenarios = "--scenarios scenarios/paper-static-8.yaml scenarios/paper-static-10.yaml";
-
-    /** A fresh scratch directory for one test, removed at its end. */
-    class Scratch
-    {
-    public:
-        explicit Scratch(const std::string &name)
-          : path_(fs::temp_directory_path() / "twinmcs-cli-tests" / (name + "-" + std::to_string(::getpid())))
-        {
-            fs::remove_all(path_);
-            fs::create_directories(path_);
-        }
-        ~Scratch()
-        {
-            boost::system::error_code ignored;
-            fs::remove_all(path_, ignored);
-        }
-        std::string file(const std::string &name) const { return (path_ / name).string(); }
-
-    private:
-        fs::path path_;
-    };
 
     // The CSV without the columns that depend on timing or on where the bench wrote.
     std::string withoutMeasurements(const std::string &csv)

@@ -4,6 +4,7 @@
 #include <boost/test/unit_test.hpp>
 
 #include "../RequiredTools.h"
+#include "../TestScratch.h"
 #include "../TestText.h"
 #include "CliRunner.h"
 
@@ -13,7 +14,6 @@
 #include <fstream>
 #include <set>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
 using namespace twinmcs;
@@ -21,25 +21,7 @@ namespace fs = boost::filesystem;
 
 namespace
 {
-    class Scratch
-    {
-    public:
-        explicit Scratch(const std::string &name)
-          : path_(fs::temp_directory_path() / "twinmcs-cli-tests" / (name + "-" + std::to_string(::getpid())))
-        {
-            fs::remove_all(path_);
-            fs::create_directories(path_);
-        }
-        ~Scratch()
-        {
-            boost::system::error_code ignored;
-            fs::remove_all(path_, ignored);
-        }
-        std::string file(const std::string &name) const { return (path_ / name).string(); }
-
-    private:
-        fs::path path_;
-    };
+    using twinmcs::test::Scratch;
 
     // 2 scenarios x 2 planners x 2 seeds (4, 5): plans that do not depend on the clock (found well within 60 s).
     const std::string kMatrix = "--scenarios scenarios/open.yaml scenarios/paper-static-8.yaml --planners "
