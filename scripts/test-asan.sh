@@ -10,16 +10,7 @@ build="${ASAN_BUILD_DIR:-$root/build-asan}"
 sanitizers="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined"
 
 start=$SECONDS
-# clang++ at -O1 -g1 compiles this code base in about 40 % of the time GCC takes at -O2 (measured on single files:
-# 7.8 s against 20.6 s for an optimiser test), and -O1 is what the sanitizers' authors recommend. A build
-# directory configured with another compiler is started afresh (CMake cannot switch compilers in place).
-if [ -f "$build/CMakeCache.txt" ] && ! grep -q '^CMAKE_CXX_COMPILER:[A-Z]*=.*clang++' "$build/CMakeCache.txt"; then
-  rm -rf "$build"
-fi
-CC=clang CXX=clang++ cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DCMAKE_CXX_FLAGS="$sanitizers" \
-  -DCMAKE_EXE_LINKER_FLAGS="$sanitizers" -DCMAKE_SHARED_LINKER_FLAGS="$sanitizers" \
-  -DTWINMCS_BUILD_EXAMPLES=OFF -DTWINMCS_BUILD_BENCHMARKS=OFF -DTWINMCS_BUILD_PYTHON=OFF >/dev/null
+bash "$root/scripts/configure-sanitized.sh" "$build" "$sanitizers"
 cmake --build "$build" -j"${TWINMCS_BUILD_JOBS:-$(nproc)}"
 built=$SECONDS
 

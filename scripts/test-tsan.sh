@@ -14,13 +14,7 @@ sanitizers="-fsanitize=thread -fno-omit-frame-pointer"
 tests=(test_validity_thread_safety test_planners_plan_seeding test_planners_stepwise_guidance)
 
 start=$SECONDS
-if [ -f "$build/CMakeCache.txt" ] && ! grep -q '^CMAKE_CXX_COMPILER:[A-Z]*=.*clang++' "$build/CMakeCache.txt"; then
-  rm -rf "$build"
-fi
-CC=clang CXX=clang++ cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DCMAKE_CXX_FLAGS="$sanitizers" \
-  -DCMAKE_EXE_LINKER_FLAGS="$sanitizers" -DCMAKE_SHARED_LINKER_FLAGS="$sanitizers" \
-  -DTWINMCS_BUILD_EXAMPLES=OFF -DTWINMCS_BUILD_BENCHMARKS=OFF -DTWINMCS_BUILD_PYTHON=OFF >/dev/null
+bash "$root/scripts/configure-sanitized.sh" "$build" "$sanitizers"
 cmake --build "$build" -j"${TWINMCS_BUILD_JOBS:-$(nproc)}" --target "${tests[@]}"
 built=$SECONDS
 
